@@ -1,0 +1,26 @@
+cmake_minimum_required(VERSION 3.18)
+project(hitmm VERSION 0.1.0 LANGUAGES CXX)
+
+option(HITMM_BUILD_TESTS "Build the C++ tests and register the Python and Blender tests" ON)
+option(HITMM_BUILD_PYTHON "Build the _hitmm Python module" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Every dependency comes from Debian's packages; nothing is downloaded at configure time.
+find_package(Torch REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.0 REQUIRED)
+
+add_subdirectory(native)
+if(HITMM_BUILD_PYTHON)
+  add_subdirectory(bindings)
+endif()
+if(HITMM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,20 @@
+# The _hitmm module, built for Debian's python3 (the interpreter Debian's Blender embeds), and the
+# pure-Python package around it, assembled in ${HITMM_PYTHON_DIR}/hitmm.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.6 REQUIRED CONFIG)
+
+set(HITMM_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
+set(Python_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
+
+pybind11_add_module(_hitmm module.cpp bind_motion.cpp)
+target_link_libraries(_hitmm PRIVATE hitmm_data)
+set_target_properties(_hitmm PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${HITMM_PYTHON_DIR}/hitmm)
+
+set(hitmm_py_files __init__.py __init__.pyi py.typed)
+foreach(f ${hitmm_py_files})
+  configure_file(python/hitmm/${f} ${HITMM_PYTHON_DIR}/hitmm/${f} COPYONLY)
+endforeach()

@@ -1,0 +1,36 @@
+# One library target per layer of the architecture; a layer links only the layers above it.
+
+# motion: skeleton, rotations, kinematics, 262-d features, normaliser, Interaction, io.
+add_library(hitmm_motion STATIC
+  motion/runtime.cpp
+  motion/skeleton.cpp
+  motion/rotations.cpp
+  motion/kinematics.cpp
+  motion/features.cpp
+  motion/normalizer.cpp
+  motion/interaction.cpp
+  motion/interaction_json.cpp
+  motion/atomic_file.cpp
+  motion/bvh_read.cpp
+  motion/bvh_write.cpp
+  motion/npy.cpp
+)
+target_include_directories(hitmm_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hitmm_motion PUBLIC torch PRIVATE nlohmann_json::nlohmann_json)
+target_precompile_headers(hitmm_motion PRIVATE <ATen/ATen.h>)
+
+# data: InterHuman-format io, procedural generator, CMU BVH-pair import.
+add_library(hitmm_data STATIC
+  data/cmu_pair.cpp
+  data/interhuman_files.cpp
+)
+target_link_libraries(hitmm_data PUBLIC hitmm_motion)
+target_precompile_headers(hitmm_data REUSE_FROM hitmm_motion)
+
+# The hitmm command.
+add_executable(hitmm
+  cli/main.cpp
+  cli/convert_command.cpp
+)
+target_link_libraries(hitmm PRIVATE hitmm_data CLI11::CLI11)
+set_target_properties(hitmm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

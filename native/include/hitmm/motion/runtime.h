@@ -1,0 +1,13 @@
+// Process-wide runtime settings. libtorch's intra-op thread pool starts with the machine's cores
+// (OpenMP would otherwise start with one thread on some machines); HITMM_NUM_THREADS overrides it.
+#pragma once
+
+namespace hitmm {
+
+// Applies HITMM_NUM_THREADS (or the core count) once; every entry point (CLI, bindings) calls it.
+void init_runtime();
+// Sets libtorch's intra-op thread count; n must be >= 1 (InvalidArgument otherwise).
+void set_num_threads(int n);
+int num_threads();
+
+}  // namespace hitmm

@@ -1,0 +1,47 @@
+#include "hitmm/motion/runtime.h"
+
+#include <cstdlib>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include <ATen/Parallel.h>
+
+#include "hitmm/motion/errors.h"
+
+namespace hitmm {
+
+namespace {
+
+int threads_from_environment() {
+  const char* value = std::getenv("HITMM_NUM_THREADS");
+  if (value != nullptr && *value != '\0') {
+    char* end = nullptr;
+    long n = std::strtol(value, &end, 10);
+    if (*end != '\0' || n < 1 || n > 1024) {
+      throw InvalidArgument("HITMM_NUM_THREADS='" + std::string(value) +
+                            "' is not allowed: give a whole number from 1 to 1024");
+    }
+    return static_cast<int>(n);
+  }
+  unsigned cores = std::thread::hardware_concurrency();
+  return cores == 0 ? 1 : static_cast<int>(cores);
+}
+
+}  // namespace
+
+void init_runtime() {
+  static std::once_flag once;
+  std::call_once(once, [] { at::set_num_threads(threads_from_environment()); });
+}
+
+void set_num_threads(int n) {
+  if (n < 1) {
+    throw InvalidArgument("num_threads=" + std::to_string(n) + " is not allowed: it must be >= 1");
+  }
+  at::set_num_threads(n);
+}
+
+int num_threads() { return at::get_num_threads(); }
+
+}  // namespace hitmm

@@ -1,0 +1,38 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(HITMM_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/data)
+
+add_executable(hitmm_tests
+  cpp/test_rotations.cpp
+  cpp/test_kinematics.cpp
+  cpp/test_features.cpp
+  cpp/test_interaction.cpp
+  cpp/test_bvh.cpp
+  cpp/test_npy.cpp
+  cpp/test_corrupt_inputs.cpp
+  cpp/test_cmu_pair.cpp
+)
+target_link_libraries(hitmm_tests PRIVATE hitmm_data GTest::gtest_main)
+target_compile_definitions(hitmm_tests PRIVATE HITMM_TEST_DATA_DIR="${HITMM_TEST_DATA_DIR}")
+target_precompile_headers(hitmm_tests PRIVATE <ATen/ATen.h> <gtest/gtest.h>)
+gtest_discover_tests(hitmm_tests DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "HITMM_NUM_THREADS=2")
+
+if(HITMM_BUILD_PYTHON)
+  add_test(NAME python_tests
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_tests PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${HITMM_PYTHON_DIR};HITMM_TEST_DATA_DIR=${HITMM_TEST_DATA_DIR};HITMM_CLI=$<TARGET_FILE:hitmm>")
+
+  find_program(BLENDER_EXECUTABLE blender)
+  if(BLENDER_EXECUTABLE)
+    add_test(NAME blender_tests
+      COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --python-exit-code 1
+              --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_tests.py)
+    set_tests_properties(blender_tests PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${HITMM_PYTHON_DIR};HITMM_TEST_DATA_DIR=${HITMM_TEST_DATA_DIR}")
+  else()
+    message(WARNING "blender not found: the headless Blender tests are not registered")
+  endif()
+endif()
