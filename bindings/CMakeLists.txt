@@ -11,6 +11,7 @@ set(HITMM_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
 set(Python_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
 
 pybind11_add_module(_hitmm module.cpp bind_motion.cpp)
+target_precompile_headers(_hitmm PRIVATE <ATen/ATen.h>)
 target_link_libraries(_hitmm PRIVATE hitmm_data)
 set_target_properties(_hitmm PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${HITMM_PYTHON_DIR}/hitmm)
 

@@ -9,11 +9,12 @@ add_library(hitmm_motion STATIC
   motion/features.cpp
   motion/normalizer.cpp
   motion/interaction.cpp
-  motion/interaction_json.cpp
+  motion/interaction_io.cpp
   motion/atomic_file.cpp
   motion/bvh_read.cpp
   motion/bvh_write.cpp
   motion/npy.cpp
+  motion/tensor_checks.cpp
 )
 target_include_directories(hitmm_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hitmm_motion PUBLIC torch PRIVATE nlohmann_json::nlohmann_json)

@@ -13,7 +13,7 @@ add_executable(hitmm_tests
   cpp/test_corrupt_inputs.cpp
   cpp/test_cmu_pair.cpp
 )
-target_link_libraries(hitmm_tests PRIVATE hitmm_data GTest::gtest_main)
+target_link_libraries(hitmm_tests PRIVATE hitmm_data GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(hitmm_tests PRIVATE HITMM_TEST_DATA_DIR="${HITMM_TEST_DATA_DIR}")
 target_precompile_headers(hitmm_tests PRIVATE <ATen/ATen.h> <gtest/gtest.h>)
 gtest_discover_tests(hitmm_tests DISCOVERY_MODE PRE_TEST

@@ -1,2 +1,50 @@
-// placeholder
-int main() { return 0; }
+// hitmm: text -> two-person interaction, and the tools around it.
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "hitmm/motion/errors.h"
+#include "hitmm/motion/runtime.h"
+
+namespace hitmm::cli {
+
+void run_guarded(const std::string& command, const std::function<void()>& body) {
+  try {
+    body();
+  } catch (const hitmm::Error& e) {
+    std::cerr << "hitmm " << command << ": " << e.what() << "\n";
+    throw CLI::RuntimeError(2);
+  } catch (const CLI::Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::cerr << "hitmm " << command << ": internal error: " << e.what() << "\n";
+    throw CLI::RuntimeError(1);
+  }
+}
+
+}  // namespace hitmm::cli
+
+int main(int argc, char** argv) {
+  CLI::App app{"hitmm: two-person interactions from text (HiTMM), on a CPU"};
+  app.set_version_flag("--version", "hitmm 0.1.0");
+  int threads = 0;
+  app.add_option("--threads", threads,
+                 "intra-op threads (default: HITMM_NUM_THREADS, or the number of cores)")
+      ->check(CLI::Range(1, 1024));
+  app.require_subcommand(1);
+  app.parse_complete_callback([&threads] {
+    hitmm::cli::run_guarded("", [&threads] {
+      hitmm::init_runtime();
+      if (threads > 0) hitmm::set_num_threads(threads);
+    });
+  });
+  hitmm::cli::add_convert_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return 0;
+}

@@ -1,1 +1,62 @@
-// placeholder
+#include "hitmm/motion/interaction.h"
+
+#include <ATen/ATen.h>
+
+#include "hitmm/motion/errors.h"
+#include "hitmm/motion/features.h"
+#include "hitmm/motion/kinematics.h"
+#include "hitmm/motion/skeleton.h"
+#include "hitmm/motion/tensor_checks.h"
+
+namespace hitmm {
+
+int64_t Interaction::n_frames() const { return joints.defined() && joints.dim() > 1 ? joints.size(1) : 0; }
+
+void Interaction::validate() const {
+  expect_shape(joints, {n_persons, -1, n_joints, 3}, "joints");
+  const int64_t T = joints.size(1);
+  if (T < 1) throw InvalidArgument("joints must hold at least one frame");
+  expect_shape(rotations, {n_persons, T, n_joints, 4}, "rotations");
+  expect_shape(contacts, {n_persons, T, 4}, "contacts");
+  for (auto* t : {&joints, &rotations, &contacts}) {
+    if (t->scalar_type() != at::kFloat) throw InvalidArgument("Interaction tensors must be float32");
+  }
+  expect_finite(joints, "joints");
+  expect_finite(rotations, "rotations");
+  expect_finite(contacts, "contacts");
+  if (!(fps > 0 && fps <= 1000)) {
+    throw InvalidArgument("fps=" + std::to_string(fps) + " is not allowed: it must be in (0, 1000]");
+  }
+}
+
+at::Tensor Interaction::offsets(int person) const {
+  if (person < 0 || person >= n_persons) {
+    throw InvalidArgument("person=" + std::to_string(person) + " is not allowed: use 0 or 1");
+  }
+  return offsets_from_positions(joints[person]);
+}
+
+Interaction Interaction::from_joints(const at::Tensor& joints, std::string text, int64_t seed,
+                                     double fps) {
+  expect_shape(joints, {n_persons, -1, n_joints, 3}, "joints");
+  if (joints.size(1) < 2) throw InvalidArgument("joints must hold at least 2 frames");
+  expect_finite(joints, "joints");
+  Interaction out;
+  out.joints = joints.to(at::kFloat).contiguous();
+  std::vector<at::Tensor> rotations, contacts;
+  for (int p = 0; p < n_persons; ++p) {
+    auto positions = out.joints[p];                                     // [T, 22, 3]
+    rotations.push_back(rotations_from_positions(positions, offsets_from_positions(positions)));
+    auto c = foot_contacts(positions);                                  // [T-1, 4]
+    contacts.push_back(at::cat({c, c.slice(0, -1)}, 0));                // [T, 4]
+  }
+  out.rotations = at::stack(rotations).to(at::kFloat).contiguous();   // [2, T, 22, 4]
+  out.contacts = at::stack(contacts).contiguous();                    // [2, T, 4]
+  out.fps = fps;
+  out.text = std::move(text);
+  out.seed = seed;
+  out.validate();
+  return out;
+}
+
+}  // namespace hitmm

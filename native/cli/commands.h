@@ -1,0 +1,16 @@
+// The hitmm command's subcommands: each adds itself to the app and runs when it is chosen.
+#pragma once
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace hitmm::cli {
+
+// Runs a subcommand's body: a hitmm::Error is printed as "hitmm <command>: <message>" and exits 2;
+// any other exception exits 1 with an "internal error" message. Never lets an exception escape.
+void run_guarded(const std::string& command, const std::function<void()>& body);
+
+void add_convert_command(CLI::App& app);
+
+}  // namespace hitmm::cli

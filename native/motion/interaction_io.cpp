@@ -1,0 +1,164 @@
+#include "hitmm/motion/interaction_io.h"
+
+#include <cmath>
+#include <functional>
+
+#include <ATen/ATen.h>
+#include <nlohmann/json.hpp>
+
+#include "hitmm/motion/atomic_file.h"
+#include "hitmm/motion/bvh.h"
+#include "hitmm/motion/errors.h"
+#include "hitmm/motion/features.h"
+#include "hitmm/motion/kinematics.h"
+#include "hitmm/motion/skeleton.h"
+
+namespace hitmm {
+
+namespace {
+
+using nlohmann::json;
+
+// Values rounded to 1e-6 (a micrometre) keep the files short; the reader takes any precision.
+double rounded(float v) { return std::round(static_cast<double>(v) * 1e6) / 1e6; }
+
+// tensor [T, ...inner] -> nested arrays.
+json nested(const at::Tensor& t) {
+  auto c = t.contiguous();
+  const float* data = c.data_ptr<float>();
+  const int64_t T = c.size(0), inner = c.numel() / std::max<int64_t>(T, 1);
+  const int64_t last = c.size(-1), rows = inner / last;
+  json frames = json::array();
+  for (int64_t f = 0; f < T; ++f) {
+    json frame = json::array();
+    for (int64_t r = 0; r < rows; ++r) {
+      json row = json::array();
+      for (int64_t k = 0; k < last; ++k) row.push_back(rounded(data[(f * rows + r) * last + k]));
+      frame.push_back(std::move(row));
+    }
+    if (c.dim() == 2) {
+      frames.push_back(std::move(frame[0]));
+    } else {
+      frames.push_back(std::move(frame));
+    }
+  }
+  return frames;
+}
+
+// nested arrays -> float32 tensor with the given shape; FormatError naming the field otherwise.
+at::Tensor flat(const json& value, const std::vector<int64_t>& shape, const std::string& where) {
+  std::vector<float> out;
+  int64_t expected = 1;
+  for (auto s : shape) expected *= s;
+  out.reserve(static_cast<size_t>(expected));
+  std::function<void(const json&, size_t)> walk = [&](const json& v, size_t depth) {
+    if (depth == shape.size()) {
+      if (!v.is_number()) throw FormatError(where + " holds a value that is not a number");
+      double d = v.get<double>();
+      if (!std::isfinite(d)) throw FormatError(where + " holds a non-finite number");
+      out.push_back(static_cast<float>(d));
+      return;
+    }
+    if (!v.is_array() || static_cast<int64_t>(v.size()) != shape[depth]) {
+      throw FormatError(where + ": expected an array of " + std::to_string(shape[depth]) +
+                        " at depth " + std::to_string(depth));
+    }
+    for (const auto& e : v) walk(e, depth + 1);
+  };
+  walk(value, 0);
+  return at::tensor(out, at::kFloat).reshape(shape);
+}
+
+}  // namespace
+
+std::string interaction_to_json(const Interaction& in) {
+  in.validate();
+  json j;
+  j["format"] = "hitmm.interaction";
+  j["version"] = 1;
+  j["fps"] = in.fps;
+  j["n_frames"] = in.n_frames();
+  j["text"] = in.text;
+  j["seed"] = in.seed;
+  j["units"] = "metres";
+  j["up"] = "+Y";
+  j["floor_y"] = 0.0;
+  j["joint_names"] = std::vector<std::string>(joint_names.begin(), joint_names.end());
+  j["joint_parents"] = std::vector<int>(joint_parents.begin(), joint_parents.end());
+  j["persons"] = json::array();
+  for (int p = 0; p < n_persons; ++p) {
+    j["persons"].push_back({{"joints", nested(in.joints[p])},
+                            {"rotations", nested(in.rotations[p])},
+                            {"contacts", nested(in.contacts[p])}});
+  }
+  return j.dump();
+}
+
+Interaction interaction_from_json(const std::string& text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    throw FormatError(source + ": not valid JSON (" + e.what() + ")");
+  }
+  if (!j.is_object() || j.value("format", "") != "hitmm.interaction") {
+    throw FormatError(source + ": not a hitmm interaction (\"format\" must be \"hitmm.interaction\")");
+  }
+  if (j.value("version", 0) != 1) {
+    throw FormatError(source + ": interaction version is not supported (only 1)");
+  }
+  try {
+    const auto& persons = j.at("persons");
+    if (!persons.is_array() || persons.size() != n_persons) {
+      throw FormatError(source + ": \"persons\" must be an array of 2 persons");
+    }
+    const auto& first = persons[0].at("joints");
+    if (!first.is_array() || first.size() < 2) {
+      throw FormatError(source + ": persons[0].joints must hold at least 2 frames");
+    }
+    const int64_t T = static_cast<int64_t>(first.size());
+    std::vector<at::Tensor> joints, rotations, contacts;
+    bool complete = true;
+    for (int p = 0; p < n_persons; ++p) {
+      const std::string where = source + ": persons[" + std::to_string(p) + "]";
+      joints.push_back(flat(persons[p].at("joints"), {T, n_joints, 3}, where + ".joints"));
+      complete = complete && persons[p].contains("rotations") && persons[p].contains("contacts");
+      if (complete) {
+        rotations.push_back(flat(persons[p]["rotations"], {T, n_joints, 4}, where + ".rotations"));
+        contacts.push_back(flat(persons[p]["contacts"], {T, 4}, where + ".contacts"));
+      }
+    }
+    const double fps = j.value("fps", 30.0);
+    Interaction out = Interaction::from_joints(at::stack(joints), j.value("text", ""),
+                                               j.value("seed", int64_t{-1}), fps);
+    if (complete) {
+      out.rotations = at::stack(rotations);
+      out.contacts = at::stack(contacts);
+    }
+    out.validate();
+    return out;
+  } catch (const json::exception& e) {
+    throw FormatError(source + ": malformed interaction (" + e.what() + ")");
+  } catch (const InvalidArgument& e) {
+    throw FormatError(source + ": " + e.what());
+  }
+}
+
+void save_interaction_json(const Interaction& in, const std::string& path) {
+  write_file_atomic(path, interaction_to_json(in));
+}
+
+Interaction load_interaction_json(const std::string& path) {
+  return interaction_from_json(read_file(path), path);
+}
+
+void save_interaction_bvh(const Interaction& in, int person, const std::string& path) {
+  in.validate();
+  auto offsets = in.offsets(person);
+  auto positions = in.joints[person];
+  // Rotations are recomputed for these offsets so that the BVH's kinematics reproduce the joints.
+  auto rotations = rotations_from_positions(positions, offsets);
+  write_bvh(path, offsets, rotations, positions.select(1, pelvis), in.fps);
+}
+
+}  // namespace hitmm
