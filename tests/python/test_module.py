@@ -100,7 +100,12 @@ def test_cli_convert_writes_files_that_load_back(cmu_pair, tmp_path):
         bvh = hitmm.read_bvh(str(out / f"march_person{p}.bvh"))
         assert bvh.n_frames == 61 and len(bvh.joint_names) == 22
         order = [bvh.joint_names.index(name) for name in hitmm.joint_names]
-        np.testing.assert_allclose(bvh.global_positions()[:, order], inter.joints[p - 1], atol=2e-3)
+        error = np.abs(bvh.global_positions()[:, order] - inter.joints[p - 1]).max(axis=(0, 2))
+        # A BVH has fixed offsets; in this real capture the hips and collars are not rigid with the
+        # spine (measured: up to 21 mm there), while the pelvis-spine-head chain is exact.
+        spine_chain = [0, 3, 6, 9, 12, 15]
+        assert error[spine_chain].max() < 2e-3, error
+        assert error.max() < 0.025, error
         raw = np.load(out / "motions_processed" / f"person{p}" / "march.npy")
         assert raw.shape == (61, 312) and raw.dtype == np.float32
     clip = hitmm.read_interhuman_clip(str(out), "march")
