@@ -21,12 +21,23 @@ target_link_libraries(hitmm_motion PUBLIC torch PRIVATE nlohmann_json::nlohmann_
 target_precompile_headers(hitmm_motion PRIVATE <ATen/ATen.h>)
 
 # data: InterHuman-format io, procedural generator, CMU BVH-pair import.
+include(data/synth/sources.cmake)
 add_library(hitmm_data STATIC
   data/cmu_pair.cpp
   data/interhuman_files.cpp
+  data/interhuman_dataset.cpp
+  data/augment.cpp
+  data/batches.cpp
+  ${HITMM_SYNTH_SOURCES}
 )
 target_link_libraries(hitmm_data PUBLIC hitmm_motion)
 target_precompile_headers(hitmm_data REUSE_FROM hitmm_motion)
+
+# tokenizer: the single-person RVQ-VAE shared by both persons.
+include(tokenizer/sources.cmake)
+add_library(hitmm_tokenizer STATIC ${HITMM_TOKENIZER_SOURCES})
+target_link_libraries(hitmm_tokenizer PUBLIC hitmm_motion)
+target_precompile_headers(hitmm_tokenizer PRIVATE <torch/torch.h>)
 
 # The hitmm command.
 add_executable(hitmm

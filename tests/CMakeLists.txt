@@ -12,12 +12,16 @@ add_executable(hitmm_tests
   cpp/test_npy.cpp
   cpp/test_corrupt_inputs.cpp
   cpp/test_cmu_pair.cpp
+  cpp/test_dataset.cpp
 )
 target_link_libraries(hitmm_tests PRIVATE hitmm_data GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(hitmm_tests PRIVATE HITMM_TEST_DATA_DIR="${HITMM_TEST_DATA_DIR}")
 target_precompile_headers(hitmm_tests PRIVATE <ATen/ATen.h> <gtest/gtest.h>)
 gtest_discover_tests(hitmm_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "HITMM_NUM_THREADS=2")
+
+include(cpp/synth/tests.cmake)
+include(cpp/tokenizer/tests.cmake)
 
 if(HITMM_BUILD_PYTHON)
   add_test(NAME python_tests

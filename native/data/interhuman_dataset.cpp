@@ -1,0 +1,108 @@
+#include "hitmm/data/interhuman_dataset.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include <ATen/ATen.h>
+
+#include "hitmm/data/interhuman_files.h"
+#include "hitmm/motion/atomic_file.h"
+#include "hitmm/motion/errors.h"
+#include "hitmm/motion/features.h"
+
+namespace hitmm {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> read_id_list(const std::string& path) {
+  std::istringstream in(read_file(path));
+  std::vector<std::string> ids;
+  for (std::string line; std::getline(in, line);) {
+    line.erase(line.find_last_not_of(" \t\r") + 1);
+    line.erase(0, line.find_first_not_of(" \t"));
+    if (!line.empty()) ids.push_back(line);
+  }
+  return ids;
+}
+
+ClipData read_clip(const DatasetOptions& options, const std::string& id) {
+  Interaction in = read_interhuman_clip(options.root, id);
+  if (in.n_frames() < options.min_frames) {
+    throw FormatError(std::to_string(in.n_frames()) + " frames is too short (at least " +
+                      std::to_string(options.min_frames) + " are needed)");
+  }
+  ClipData clip;
+  clip.id = id;
+  clip.joints = in.joints;
+  clip.rotations = in.rotations;
+  clip.captions = read_captions((fs::path(options.root) / "annots" / (id + ".txt")).string());
+  return clip;
+}
+
+}  // namespace
+
+std::vector<std::string> read_split(const std::string& root, const std::string& split) {
+  if (split == "all") {
+    std::vector<std::string> ids;
+    for (const char* s : {"train", "val", "test"}) {
+      auto part = read_split(root, s);
+      ids.insert(ids.end(), part.begin(), part.end());
+    }
+    return ids;
+  }
+  if (split != "train" && split != "val" && split != "test") {
+    throw InvalidArgument("split '" + split + "' is not allowed: use train, val, test or all");
+  }
+  return read_id_list((fs::path(root) / (split + ".txt")).string());
+}
+
+InterHumanDataset InterHumanDataset::load(const DatasetOptions& options) {
+  if (options.min_frames < 2) throw InvalidArgument("min_frames must be >= 2");
+  InterHumanDataset data;
+  data.options_ = options;
+  std::set<std::string> ignored;
+  const auto ignore_path = fs::path(options.root) / "ignore_list.txt";
+  if (fs::exists(ignore_path)) {
+    for (auto& id : read_id_list(ignore_path.string())) ignored.insert(id);
+  }
+  for (const auto& id : read_split(options.root, options.split)) {
+    if (options.max_clips >= 0 && static_cast<int64_t>(data.clips_.size()) >= options.max_clips) break;
+    if (ignored.count(id)) continue;
+    try {
+      data.clips_.push_back(read_clip(options, id));
+    } catch (const Error& e) {
+      const std::string message = "clip " + id + ": " + e.what();
+      if (!options.skip_bad) {
+        if (dynamic_cast<const IoError*>(&e)) throw IoError(message);
+        throw FormatError(message);
+      }
+      data.problems_.push_back(message);
+    }
+  }
+  if (data.clips_.empty()) {
+    throw FormatError(options.root + ": the " + options.split + " split holds no usable clips");
+  }
+  return data;
+}
+
+Normalizer InterHumanDataset::fit_normalizer() const {
+  at::Tensor sum = at::zeros({n_feature_dims}, at::kDouble);
+  at::Tensor sum_sq = at::zeros({n_feature_dims}, at::kDouble);
+  int64_t count = 0;
+  for (const auto& clip : clips_) {
+    auto pair = encode_pair(clip.joints, clip.rotations);
+    auto f = at::cat({pair.person1, pair.person2}, 0).to(at::kDouble);  // [2(T-1), 262]
+    sum += f.sum(0);
+    sum_sq += f.pow(2).sum(0);
+    count += f.size(0);
+  }
+  auto mean = sum / static_cast<double>(count);
+  auto var = (sum_sq / static_cast<double>(count) - mean.pow(2)).clamp_min(0.0);
+  return Normalizer(mean, var.sqrt());
+}
+
+}  // namespace hitmm
