@@ -12,5 +12,8 @@ namespace hitmm::cli {
 void run_guarded(const std::string& command, const std::function<void()>& body);
 
 void add_convert_command(CLI::App& app);
+void add_synth_command(CLI::App& app);
+void add_data_command(CLI::App& app);
+void add_train_command(CLI::App& app);
 
 }  // namespace hitmm::cli

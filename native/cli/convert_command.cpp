@@ -2,10 +2,12 @@
 // written as JSON, one BVH per person and InterHuman-format .npy.
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "commands.h"
 #include "hitmm/data/cmu_pair.h"
 #include "hitmm/data/interhuman_files.h"
+#include "hitmm/motion/atomic_file.h"
 #include "hitmm/motion/errors.h"
 #include "hitmm/motion/interaction_io.h"
 
@@ -18,9 +20,23 @@ struct ConvertArgs {
   std::string out;
   std::string name;
   std::string text;
+  std::vector<std::string> captions;
+  std::string split;
   CmuPairOptions options;
   bool keep_first_frame = false;
 };
+
+// Appends id to <root>/<split>.txt unless it is listed already.
+void add_to_split(const std::string& root, const std::string& split, const std::string& id) {
+  const auto path = (std::filesystem::path(root) / (split + ".txt")).string();
+  std::string list = std::filesystem::exists(path) ? read_file(path) : "";
+  std::istringstream lines(list);
+  for (std::string line; std::getline(lines, line);) {
+    if (line == id) return;
+  }
+  if (!list.empty() && list.back() != '\n') list += '\n';
+  write_file_atomic(path, list + id + "\n");
+}
 
 void run_convert(const ConvertArgs& args) {
   namespace fs = std::filesystem;
@@ -47,7 +63,12 @@ void run_convert(const ConvertArgs& args) {
     save_interaction_bvh(interaction, p, bvh_path);
     written.push_back(bvh_path);
   }
-  write_interhuman_clip(args.out, name, interaction, {interaction.text});
+  write_interhuman_clip(args.out, name, interaction,
+                       args.captions.empty() ? std::vector<std::string>{interaction.text} : args.captions);
+  if (!args.split.empty()) {
+    add_to_split(args.out, args.split, name);
+    written.push_back((out / (args.split + ".txt")).string());
+  }
   written.push_back((out / "motions_processed/person{1,2}" / (name + ".npy")).string());
   written.push_back((out / "annots" / (name + ".txt")).string());
   std::cout << "converted " << interaction.n_frames() << " frames at " << interaction.fps
@@ -68,6 +89,10 @@ void add_convert_command(CLI::App& app) {
   cmd->add_option("-o,--out", args->out, "output directory")->required();
   cmd->add_option("--name", args->name, "base name of the outputs (default: from the inputs)");
   cmd->add_option("--text", args->text, "a description stored as the Interaction's text");
+  cmd->add_option("--caption", args->captions,
+                  "a caption for annots/<name>.txt (repeat for several; default: the text)");
+  cmd->add_option("--split", args->split, "also list the clip in <out>/<split>.txt")
+      ->check(CLI::IsMember({"train", "val", "test"}));
   cmd->add_option("--metres-per-unit", args->options.metres_per_unit,
                   "BVH units to metres (CMU cgspeed: 0.056444)")
       ->check(CLI::PositiveNumber);

@@ -29,16 +29,30 @@ std::vector<std::string> read_id_list(const std::string& path) {
   return ids;
 }
 
+std::string person_file(const DatasetOptions& options, int person, const std::string& id) {
+  return (fs::path(options.root) / "motions_processed" / ("person" + std::to_string(person)) /
+          (id + ".npy")).string();
+}
+
+// Joints and rotations as the features need them: the root's rotation is not recovered (the
+// 262-d vector holds none), which keeps loading fast.
 ClipData read_clip(const DatasetOptions& options, const std::string& id) {
-  Interaction in = read_interhuman_clip(options.root, id);
-  if (in.n_frames() < options.min_frames) {
-    throw FormatError(std::to_string(in.n_frames()) + " frames is too short (at least " +
+  RawPerson a = read_interhuman_person(person_file(options, 1, id), false);
+  RawPerson b = read_interhuman_person(person_file(options, 2, id), false);
+  const int64_t T = a.positions.size(0);
+  if (b.positions.size(0) != T) {
+    throw FormatError("person1 has " + std::to_string(T) + " frames, person2 " +
+                      std::to_string(b.positions.size(0)));
+  }
+  if (T < options.min_frames) {
+    throw FormatError(std::to_string(T) + " frames is too short (at least " +
                       std::to_string(options.min_frames) + " are needed)");
   }
   ClipData clip;
   clip.id = id;
-  clip.joints = in.joints;
-  clip.rotations = in.rotations;
+  clip.joints = at::stack({a.positions, b.positions});     // [2, T, 22, 3]
+  clip.joints.select(-1, 1).sub_(clip.joints.select(-1, 1).min());
+  clip.rotations = at::stack({a.rotations, b.rotations});  // [2, T, 22, 4]
   clip.captions = read_captions((fs::path(options.root) / "annots" / (id + ".txt")).string());
   return clip;
 }
@@ -87,6 +101,11 @@ InterHumanDataset InterHumanDataset::load(const DatasetOptions& options) {
     throw FormatError(options.root + ": the " + options.split + " split holds no usable clips");
   }
   return data;
+}
+
+void InterHumanDataset::append(const InterHumanDataset& other) {
+  clips_.insert(clips_.end(), other.clips_.begin(), other.clips_.end());
+  problems_.insert(problems_.end(), other.problems_.begin(), other.problems_.end());
 }
 
 Normalizer InterHumanDataset::fit_normalizer() const {

@@ -37,7 +37,7 @@ void make_parent_dirs(const std::string& path) {
 
 }  // namespace
 
-RawPerson read_interhuman_person(const std::string& path) {
+RawPerson read_interhuman_person(const std::string& path, bool recover_root) {
   auto raw = read_npy(path);
   if (raw.dim() != 2 || raw.size(1) < interhuman_raw_min_columns || raw.size(0) < 2) {
     throw FormatError(path + ": an InterHuman person file must be [T >= 2, >= 312], found " +
@@ -49,8 +49,10 @@ RawPerson read_interhuman_person(const std::string& path) {
   out.positions = zup_to_yup(raw.slice(1, 0, 66).reshape({T, n_joints, 3})).contiguous();
   auto r6 = raw.slice(1, interhuman_raw_rotation_column, interhuman_raw_min_columns)
                 .reshape({T, n_joints - 1, 6});
-  auto root = rotations_from_positions(out.positions, offsets_from_positions(out.positions))
-                  .slice(1, 0, 1);                               // [T, 1, 4]
+  auto root = recover_root ? rotations_from_positions(out.positions,
+                                                     offsets_from_positions(out.positions))
+                                .slice(1, 0, 1)
+                          : quat_identity({T, 1}, out.positions.options());  // [T, 1, 4]
   out.rotations = at::cat({root, rot6d_to_quat(r6)}, 1).contiguous();  // [T, 22, 4]
   return out;
 }

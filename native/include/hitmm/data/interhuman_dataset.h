@@ -45,6 +45,9 @@ class InterHumanDataset {
   const std::vector<std::string>& problems() const { return problems_; }
   const DatasetOptions& options() const { return options_; }
 
+  // Adds the clips (and problems) of another dataset, e.g. the CMU split to the procedural one.
+  void append(const InterHumanDataset& other);
+
   // Per-dimension statistics of the 262-d features of both persons (person 2 in person 1's frame)
   // over every clip, without augmentation.
   Normalizer fit_normalizer() const;

@@ -18,10 +18,11 @@ constexpr int interhuman_raw_rotation_column = 186;
 
 struct RawPerson {
   at::Tensor positions;  // [T, 22, 3] Y-up, metres, as in the file's world
-  at::Tensor rotations;  // [T, 22, 4] local; the root's recovered from hips and spine
+  at::Tensor rotations;  // [T, 22, 4] local; the root's recovered from hips and spine, or the
+                         // identity when recover_root is false (the 262-d features hold none)
 };
 
-RawPerson read_interhuman_person(const std::string& path);
+RawPerson read_interhuman_person(const std::string& path, bool recover_root = true);
 void write_interhuman_person(const std::string& path, const at::Tensor& positions,
                              const at::Tensor& rotations);
 

@@ -1,0 +1,49 @@
+#include "hitmm/motion/skeleton.h"
+#include "synth_kinds.h"
+
+namespace hitmm::synth {
+
+ArmPose rest_pose(const Arm& arm) {
+  return {arm.out.at(-1), arm.up.at(-1), arm.fwd.at(-1), arm.pole_out.at(-1), arm.pole_up.at(-1),
+          arm.pole_fwd.at(-1)};
+}
+
+void arm_to(Arm& arm, double t0, double t1, const ArmPose& p) {
+  arm.out.move(t0, t1, p.out);
+  arm.up.move(t0, t1, p.up);
+  arm.fwd.move(t0, t1, p.fwd);
+  arm.pole_out.move(t0, t1, p.pole_out);
+  arm.pole_up.move(t0, t1, p.pole_up);
+  arm.pole_fwd.move(t0, t1, p.pole_fwd);
+  arm.swing.move(t0, t1, p.up > -0.7 ? 0.2 : 1.0);
+}
+
+void grab(Arm& arm, double t0, double t1) { arm.world_w.move(t0, t1, 1.0); }
+void let_go(Arm& arm, double t0, double t1) { arm.world_w.move(t0, t1, 0.0); }
+
+V3 live_meeting_point(const Scene& s, int side_a, int side_b, double height, int t) {
+  const V3 sa = rest_point(s.a.body, s.a.root_at(t), s.a.yaw_at(t), side_a == kLeft ? l_shoulder : r_shoulder);
+  const V3 sb = rest_point(s.b.body, s.b.root_at(t), s.b.yaw_at(t), side_b == kLeft ? l_shoulder : r_shoulder);
+  const double la = s.a.body.arm_length, lb = s.b.body.arm_length;
+  const V3 m = sa + (sb - sa) * (la / (la + lb));
+  return {m.x, height, m.z};
+}
+
+void look_toward(Person& p, const Person& other, V3 target, double t0, double t1, double t2, double t3) {
+  const Person* o = &other;
+  p.look_at = [o, target, t0, t1, t2, t3](int t) {
+    return lerp(head_point(*o, t), target, window(t, t0, t1, t2, t3));
+  };
+}
+
+double min_root_distance(const Scene& s, int frames) {
+  Person a = s.a, b = s.b;
+  a.frames = b.frames = frames;
+  plan_locomotion(a);
+  plan_locomotion(b);
+  double best = 1e9;
+  for (int t = 0; t < frames; ++t) best = std::min(best, norm(a.root[t] - b.root[t]));
+  return best;
+}
+
+}  // namespace hitmm::synth
