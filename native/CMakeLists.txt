@@ -11,6 +11,7 @@ add_library(hitmm_motion STATIC
   motion/interaction.cpp
   motion/interaction_io.cpp
   motion/atomic_file.cpp
+  motion/checked_file.cpp
   motion/bvh_read.cpp
   motion/bvh_write.cpp
   motion/npy.cpp
@@ -39,10 +40,24 @@ add_library(hitmm_tokenizer STATIC ${HITMM_TOKENIZER_SOURCES})
 target_link_libraries(hitmm_tokenizer PUBLIC hitmm_motion)
 target_precompile_headers(hitmm_tokenizer PRIVATE <torch/torch.h>)
 
+# train: one trainer per stage, schedules, checkpoints.
+add_library(hitmm_train STATIC
+  train/progress.cpp
+  train/lr_schedule.cpp
+  train/training_state.cpp
+  train/tokenizer_eval.cpp
+  train/tokenizer_trainer.cpp
+)
+target_link_libraries(hitmm_train PUBLIC hitmm_data hitmm_tokenizer PRIVATE nlohmann_json::nlohmann_json)
+target_precompile_headers(hitmm_train PRIVATE <torch/torch.h>)
+
 # The hitmm command.
 add_executable(hitmm
   cli/main.cpp
   cli/convert_command.cpp
+  cli/synth_command.cpp
+  cli/data_command.cpp
+  cli/train_command.cpp
 )
-target_link_libraries(hitmm PRIVATE hitmm_data CLI11::CLI11)
+target_link_libraries(hitmm PRIVATE hitmm_data hitmm_train CLI11::CLI11)
 set_target_properties(hitmm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,75 @@
+// Hyperparameters of the single-person RVQ-VAE tokenizer, in one nested struct.
+//
+// features [B, T, 262] (normalised) -> Encoder -> latents [B, T / 2^down_t, code_dim]
+//   -> ResidualVq (n_layers codebooks of n_codes x code_dim) -> tokens [B, T / 2^down_t, n_layers]
+//   -> Decoder -> features [B, T, 262]
+//
+// Two named configs: TokenizerConfig::paper() (HiTMM's sizes) and TokenizerConfig::default_config()
+// (sized for a 2-core CPU; its measured speed is written beside it in tokenizer_config.cpp).
+// Where the paper is silent, MoMask's choice is used (docs/reference-facts.md sections 1-2).
+#pragma once
+#include <cstdint>
+#include <string>
+
+namespace hitmm {
+
+// Encoder and decoder: convolutions over time.
+struct ConvConfig {
+  int64_t width = 128;               // channels of every hidden convolution
+  int64_t down_t = 2;                // temporal downsampling by 2^down_t (2 -> x4)
+  int64_t depth = 3;                 // ResNet1D blocks per stage
+  int64_t dilation_growth_rate = 3;  // block i of depth has dilation rate^(depth - 1 - i): 9, 3, 1
+
+  void validate() const;  // InvalidArgument naming the field and its allowed range
+};
+
+// Residual vector quantizer with EMA codebooks.
+struct QuantizerConfig {
+  int64_t n_layers = 6;                // quantizer layers Q = V + 1 (layer 0 is the base layer)
+  int64_t n_codes = 512;               // codes per layer
+  int64_t code_dim = 128;              // dimension of a code (= the encoder's output channels)
+  double ema_decay = 0.99;             // EMA decay of code sums and counts
+  double dead_code_threshold = 1.0;    // a code whose EMA count falls below this is reset
+  double quantize_dropout_prob = 0.2;  // per training batch: keep only layers 0..k, k ~ U{0..Q-1}
+  bool gumbel_sampling = false;        // training code choice: Gumbel-sampled instead of argmin
+  double gumbel_temperature = 0.5;     // temperature of the Gumbel choice
+
+  void validate() const;
+};
+
+// Loss weights; the terms are defined in tokenizer_losses.h.
+struct LossConfig {
+  double reconstruction = 1.0;  // smooth L1 on normalised features
+  double commitment = 0.02;     // beta: MSE(latent, sg(quantized))
+  double velocity = 0.5;        // position differences vs ground truth, in velocity-std units
+  double foot_contact = 0.5;    // foot joint speed where the ground-truth contact is 1
+  double bone_length = 0.5;     // bone lengths vs ground truth, in position-std units
+
+  void validate() const;
+};
+
+struct TokenizerConfig {
+  std::string name = "default";
+  ConvConfig conv;
+  QuantizerConfig quantizer;
+  LossConfig loss;
+
+  int64_t downsampling() const { return int64_t{1} << conv.down_t; }  // frames per token
+  void validate() const;
+
+  // {"name": ..., "conv": {...}, "quantizer": {...}, "loss": {...}}: every field, always.
+  std::string to_json() const;
+  // Missing fields keep their defaults; unknown fields, wrong types or out-of-range values are a
+  // FormatError naming source_name and the field.
+  static TokenizerConfig from_json(const std::string& text, const std::string& source_name);
+
+  static TokenizerConfig paper();           // 6 x 512 codes x 512 dims, width 512, depth 3
+  static TokenizerConfig default_config();  // CPU-sized, see tokenizer_config.cpp
+  // "paper" or "default"; InvalidArgument listing the names otherwise.
+  static TokenizerConfig named(const std::string& name);
+};
+
+bool operator==(const TokenizerConfig& a, const TokenizerConfig& b);
+inline bool operator!=(const TokenizerConfig& a, const TokenizerConfig& b) { return !(a == b); }
+
+}  // namespace hitmm

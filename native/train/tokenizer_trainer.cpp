@@ -1,0 +1,173 @@
+#include "hitmm/train/tokenizer_trainer.h"
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+#include <torch/torch.h>
+
+#include "hitmm/data/batches.h"
+#include "hitmm/motion/atomic_file.h"
+#include "hitmm/motion/errors.h"
+#include "hitmm/motion/runtime.h"
+#include "hitmm/tokenizer/quantizer.h"
+#include "hitmm/tokenizer/tokenizer_checkpoint.h"
+#include "hitmm/train/lr_schedule.h"
+#include "hitmm/train/progress.h"
+#include "hitmm/train/training_state.h"
+
+namespace hitmm {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* state_kind = "hitmm.train.tokenizer";
+
+TokenizerConfig resolve_config(const std::string& config) {
+  if (config == "paper" || config == "default") return TokenizerConfig::named(config);
+  return TokenizerConfig::from_json(read_file(config), config);
+}
+
+InterHumanDataset load_all(const std::vector<std::string>& roots, const std::string& split) {
+  InterHumanDataset merged;
+  for (size_t i = 0; i < roots.size(); ++i) {
+    DatasetOptions o;
+    o.root = roots[i];
+    o.split = split;
+    o.skip_bad = true;
+    auto part = InterHumanDataset::load(o);
+    if (i == 0) {
+      merged = std::move(part);
+    } else {
+      merged.append(part);
+    }
+  }
+  return merged;
+}
+
+// Everything that must agree between a run and its resume.
+nlohmann::json run_identity(const TokenizerTrainOptions& o) {
+  return {{"data", o.data},   {"steps", o.steps},         {"batch_size", o.batch_size},
+          {"window", o.window}, {"lr", o.lr},             {"warmup", o.warmup},
+          {"weight_decay", o.weight_decay}, {"seed", o.seed}};
+}
+
+void set_lr(torch::optim::AdamW& optimizer, double lr) {
+  for (auto& group : optimizer.param_groups()) {
+    static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
+  }
+}
+
+void write_evals(const std::string& path, const std::vector<TokenizerEval>& evals, int64_t step) {
+  nlohmann::json j = {{"step", step}, {"evals", nlohmann::json::array()}};
+  for (const auto& e : evals) j["evals"].push_back(nlohmann::json::parse(e.to_json()));
+  write_file_atomic(path, j.dump(2) + "\n");
+}
+
+}  // namespace
+
+void TokenizerTrainOptions::validate() const {
+  if (data.empty()) throw InvalidArgument("--data: give at least one InterHuman-format folder");
+  if (out_dir.empty()) throw InvalidArgument("--out: an output folder is required");
+  if (steps < 1) throw InvalidArgument("--steps must be >= 1");
+  if (batch_size < 1 || batch_size > 4096) throw InvalidArgument("--batch must be in [1, 4096]");
+  if (window < 4 || window % 4 != 0) throw InvalidArgument("--window must be a multiple of 4, >= 4");
+  if (eval_every < 1 || checkpoint_every < 1) {
+    throw InvalidArgument("--eval-every and --checkpoint-every must be >= 1");
+  }
+  LrSchedule{lr, warmup, steps}.validate();
+}
+
+TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
+  options.validate();
+  init_runtime();
+  const TokenizerConfig config = resolve_config(options.config);
+  config.validate();
+  fs::create_directories(options.out_dir);
+  const std::string state_path = (fs::path(options.out_dir) / "tokenizer.state").string();
+  const std::string model_path = (fs::path(options.out_dir) / "tokenizer.ckpt").string();
+  const std::string eval_path = (fs::path(options.out_dir) / "tokenizer_eval.json").string();
+
+  InterHumanDataset train = load_all(options.data, "train");
+  InterHumanDataset test = load_all({options.data.front()}, "test");
+  std::vector<std::pair<std::string, InterHumanDataset>> extra;
+  for (const auto& root : options.eval_data) extra.emplace_back(root, load_all({root}, "all"));
+
+  torch::manual_seed(options.seed);  // the initial weights come from libtorch's default generator
+  RvqVae model(config);
+  torch::optim::AdamW optimizer(model->parameters(), torch::optim::AdamWOptions(options.lr)
+                                                         .betas({0.9, 0.99})
+                                                         .weight_decay(options.weight_decay));
+  at::Generator generator = seeded_generator(options.seed);
+  Normalizer normalizer;
+  int64_t step = 0;
+  const nlohmann::json identity = run_identity(options);
+  if (options.resume && fs::exists(state_path)) {
+    auto info = load_training_state(state_path, state_kind, *model, optimizer, generator);
+    if (TokenizerConfig::from_json(info.config_json, state_path) != config) {
+      throw InvalidArgument(state_path + ": was trained with another config; resume with the same one");
+    }
+    if (nlohmann::json::parse(info.metadata_json).value("run", nlohmann::json()) != identity) {
+      throw InvalidArgument(state_path + ": was trained with other options (" + info.metadata_json +
+                            "); resume with the same data, steps, batch, lr, warmup and seed");
+    }
+    normalizer = Normalizer::from_json(info.normalizer_json, state_path);
+    step = info.step;
+  } else {
+    normalizer = train.fit_normalizer();
+  }
+  const auto mean = normalizer.mean(), std = normalizer.std();
+
+  BatchOptions batches;
+  batches.batch_size = options.batch_size;
+  batches.window = options.window;
+  batches.seed = options.seed;
+  Prefetcher<WindowBatch> fetch(
+      [&](int64_t k) { return make_window_batch(train, normalizer, batches, k); }, step);
+  const LrSchedule schedule{options.lr, options.warmup, options.steps};
+  const int64_t last = options.stop_after >= 0 ? std::min(options.stop_after, options.steps)
+                                               : options.steps;
+  ProgressBar bar("tokenizer", step, options.steps, "windows");
+  auto save_state = [&] {
+    TrainingStateInfo info{state_kind, config.to_json(), normalizer.to_json(),
+                           nlohmann::json{{"run", identity}}.dump(), step};
+    save_training_state(state_path, info, *model, optimizer, generator);
+  };
+  auto evaluate = [&](int64_t max_clips) {
+    std::vector<TokenizerEval> evals{evaluate_tokenizer(model, test, normalizer, "test", max_clips)};
+    for (auto& [root, data] : extra) evals.push_back(evaluate_tokenizer(model, data, normalizer, root));
+    return evals;
+  };
+
+  model->train();
+  TokenizerTrainResult result;
+  while (step < last) {
+    if (options.max_minutes > 0 && bar.elapsed_seconds() > options.max_minutes * 60) break;
+    WindowBatch batch = fetch.next();
+    set_lr(optimizer, schedule.at(step));
+    auto out = model->forward(batch.windows, mean, std, generator);
+    optimizer.zero_grad();
+    out.losses.total.backward();
+    optimizer.step();
+    ++step;
+    if (!options.quiet) bar.update(step, options.batch_size, out.losses.values());
+    if (step % options.checkpoint_every == 0) save_state();
+    if (step % options.eval_every == 0 && step < options.steps) {
+      for (const auto& e : evaluate(options.eval_clips)) bar.note("eval @" + std::to_string(step) + " " + e.summary());
+    }
+  }
+  if (!options.quiet) bar.finish();
+  save_state();
+  result.steps_done = step;
+  result.finished = step >= options.steps;
+  result.seconds = bar.elapsed_seconds();
+  result.windows_per_second = bar.items_per_second();
+  result.evals = evaluate(-1);
+  write_evals(eval_path, result.evals, step);
+  nlohmann::json metadata = {{"run", identity}, {"steps_done", step}, {"finished", result.finished},
+                             {"seconds", result.seconds}};
+  save_tokenizer(model_path, model, normalizer.to_json(), metadata.dump());
+  return result;
+}
+
+}  // namespace hitmm
