@@ -47,6 +47,7 @@ add_library(hitmm_train STATIC
   train/training_state.cpp
   train/tokenizer_eval.cpp
   train/tokenizer_trainer.cpp
+  train/training_benchmark.cpp
 )
 target_link_libraries(hitmm_train PUBLIC hitmm_data hitmm_tokenizer PRIVATE nlohmann_json::nlohmann_json)
 target_precompile_headers(hitmm_train PRIVATE <torch/torch.h>)
@@ -58,6 +59,7 @@ add_executable(hitmm
   cli/synth_command.cpp
   cli/data_command.cpp
   cli/train_command.cpp
+  cli/bench_command.cpp
 )
-target_link_libraries(hitmm PRIVATE hitmm_data hitmm_train CLI11::CLI11)
+target_link_libraries(hitmm PRIVATE hitmm_data hitmm_train CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(hitmm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -15,5 +15,6 @@ void add_convert_command(CLI::App& app);
 void add_synth_command(CLI::App& app);
 void add_data_command(CLI::App& app);
 void add_train_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
 
 }  // namespace hitmm::cli

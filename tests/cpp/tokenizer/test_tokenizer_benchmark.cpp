@@ -1,10 +1,9 @@
-// Training throughput of the named configs (forward + backward + AdamW step) on 64-frame
-// windows, and the loss terms over a short training run. Disabled by default; run with
+// The loss terms of the default config over a short training run, printed (training throughput
+// is measured by `hitmm bench train-tokenizer`). Disabled by default; run with
 //   hitmm_tokenizer_tests --gtest_also_run_disabled_tests --gtest_filter='TokenizerBenchmark.*'
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
-#include <chrono>
 #include <cstdio>
 
 #include "hitmm/motion/runtime.h"
@@ -13,39 +12,6 @@
 
 namespace hitmm {
 namespace {
-
-double windows_per_second(const TokenizerConfig& config, int64_t batch_size, int n_steps) {
-  auto batch = test::feature_batch(4, 64, 60);
-  auto windows = batch.features.repeat({batch_size / 4, 1, 1});  // [batch_size, 64, 262]
-  torch::manual_seed(61);
-  RvqVae model(config);
-  model->train();
-  auto gen = seeded_generator(62);
-  torch::optim::AdamW optim(model->parameters(), torch::optim::AdamWOptions(2e-4));
-  auto step = [&] {
-    optim.zero_grad();
-    model->forward(windows, batch.normalizer.mean(), batch.normalizer.std(), gen)
-        .losses.total.backward();
-    optim.step();
-  };
-  step();
-  step();
-  auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < n_steps; ++i) step();
-  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return static_cast<double>(batch_size * n_steps) / seconds;
-}
-
-// Threads: HITMM_NUM_THREADS (the core count when unset).
-TEST(TokenizerBenchmark, DISABLED_TrainingWindowsPerSecond) {
-  init_runtime();
-  for (const char* name : {"default", "paper"}) {
-    auto config = TokenizerConfig::named(name);
-    const int n_steps = std::string(name) == "paper" ? 4 : 20;
-    std::printf("%s: %.1f windows/s (batch 64 x 64 frames, %d threads)\n", name,
-                windows_per_second(config, 64, n_steps), num_threads());
-  }
-}
 
 // Trains the default config on 32 synthetic windows at two learning rates and prints every loss
 // term as it goes.

@@ -1,0 +1,27 @@
+// Training-throughput benchmarks (`hitmm bench train-tokenizer`): forward + backward + AdamW steps
+// on random normalised windows, timed after warm-up steps. Not a test: it prints and records.
+#pragma once
+#include <cstdint>
+#include <string>
+
+namespace hitmm {
+
+struct TrainingBenchmarkResult {
+  std::string config;
+  int64_t batch_size = 0;
+  int64_t window = 0;
+  int64_t steps = 0;
+  int threads = 0;
+  double seconds = 0.0;
+  double items_per_second = 0.0;  // windows per second
+};
+
+// config: "paper", "default" or a config JSON path.
+TrainingBenchmarkResult benchmark_tokenizer_training(const std::string& config, int64_t batch_size,
+                                                     int64_t window, int64_t steps);
+
+// {"machine": {...}, "results": [...]}: cores, threads, CPU model and libtorch version beside the
+// figures, written atomically.
+std::string machine_description_json();
+
+}  // namespace hitmm
