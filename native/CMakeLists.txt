@@ -34,6 +34,13 @@ add_library(hitmm_data STATIC
 target_link_libraries(hitmm_data PUBLIC hitmm_motion)
 target_precompile_headers(hitmm_data REUSE_FROM hitmm_motion)
 
+# text: caption tokenizer and vocabulary, text encoders.
+include(text/sources.cmake)
+add_library(hitmm_text STATIC ${HITMM_TEXT_SOURCES})
+target_include_directories(hitmm_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hitmm_text PUBLIC torch PRIVATE nlohmann_json::nlohmann_json)
+target_precompile_headers(hitmm_text PRIVATE <torch/torch.h>)
+
 # tokenizer: the single-person RVQ-VAE shared by both persons.
 include(tokenizer/sources.cmake)
 add_library(hitmm_tokenizer STATIC ${HITMM_TOKENIZER_SOURCES})

@@ -23,6 +23,7 @@ gtest_discover_tests(hitmm_tests DISCOVERY_MODE PRE_TEST
 include(cpp/synth/tests.cmake)
 include(cpp/tokenizer/tests.cmake)
 include(cpp/train/tests.cmake)
+include(cpp/text/tests.cmake)
 
 if(HITMM_BUILD_PYTHON)
   add_test(NAME python_tests

@@ -1,0 +1,12 @@
+# Sources of the text layer (caption tokenizer and vocabulary, text encoders).
+set(HITMM_TEXT_SOURCES
+  text/caption_tokenizer.cpp
+  text/text_file.cpp
+  text/vocabulary.cpp
+  text/token_batch.cpp
+  text/text_config.cpp
+  text/text_transformer.cpp
+  text/text_encoder.cpp
+  text/builtin_text_encoder.cpp
+  text/torchscript_text_encoder.cpp
+)
