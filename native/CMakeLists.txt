@@ -47,6 +47,12 @@ add_library(hitmm_tokenizer STATIC ${HITMM_TOKENIZER_SOURCES})
 target_link_libraries(hitmm_tokenizer PUBLIC hitmm_motion)
 target_precompile_headers(hitmm_tokenizer PRIVATE <torch/torch.h>)
 
+# model: crossover merge/split, identity-aware PE, TMT, TRT, length estimator.
+include(model/sources.cmake)
+add_library(hitmm_model STATIC ${HITMM_MODEL_SOURCES})
+target_link_libraries(hitmm_model PUBLIC hitmm_tokenizer PRIVATE nlohmann_json::nlohmann_json)
+target_precompile_headers(hitmm_model PRIVATE <torch/torch.h>)
+
 # train: one trainer per stage, schedules, checkpoints.
 add_library(hitmm_train STATIC
   train/progress.cpp

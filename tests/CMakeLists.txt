@@ -24,6 +24,7 @@ include(cpp/synth/tests.cmake)
 include(cpp/tokenizer/tests.cmake)
 include(cpp/train/tests.cmake)
 include(cpp/text/tests.cmake)
+include(cpp/model/tests.cmake)
 
 if(HITMM_BUILD_PYTHON)
   add_test(NAME python_tests

@@ -1,0 +1,27 @@
+// Argument checks shared by the model layer's forwards (InvalidArgument naming the argument).
+#pragma once
+#include <ATen/ATen.h>
+
+#include <string>
+
+#include "hitmm/motion/errors.h"
+#include "hitmm/motion/tensor_checks.h"
+
+namespace hitmm {
+
+inline void expect_cond(const at::Tensor& cond, int64_t batch, int64_t cond_dim) {
+  expect_shape(cond, {batch, cond_dim}, "cond");
+  if (!cond.is_floating_point()) throw InvalidArgument("cond must be a floating-point tensor");
+  expect_finite(cond, "cond");
+}
+
+inline void expect_range(const at::Tensor& values, int64_t lo, int64_t hi, const std::string& name) {
+  if (values.numel() == 0) return;
+  const int64_t min = values.min().item<int64_t>(), max = values.max().item<int64_t>();
+  if (min < lo || max > hi) {
+    throw InvalidArgument(name + " must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                          "], got values in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  }
+}
+
+}  // namespace hitmm

@@ -1,0 +1,14 @@
+# Tests of the model layer (crossover, identity PE, TMT, TRT, masking, CFG, length estimator).
+add_executable(hitmm_model_tests
+  cpp/model/test_crossover.cpp
+  cpp/model/test_identity_pe.cpp
+  cpp/model/test_masking.cpp
+  cpp/model/test_cfg.cpp
+  cpp/model/test_tmt.cpp
+  cpp/model/test_trt.cpp
+  cpp/model/test_length_estimator.cpp
+)
+target_link_libraries(hitmm_model_tests PRIVATE hitmm_model GTest::gtest_main)
+target_compile_definitions(hitmm_model_tests PRIVATE HITMM_TEST_DATA_DIR="${HITMM_TEST_DATA_DIR}")
+target_precompile_headers(hitmm_model_tests PRIVATE <torch/torch.h> <gtest/gtest.h>)
+gtest_discover_tests(hitmm_model_tests DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "HITMM_NUM_THREADS=2")
