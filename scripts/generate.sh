@@ -13,9 +13,10 @@ if "$hitmm" --help | grep -q '^ *generate'; then
 fi
 cat <<MSG
 
-hitmm cannot generate "$text" yet: this version has no trained model (the tokenizer, TMT and TRT
-stages are not built yet). What works today is the motion layer; as a demonstration, the real
-two-person CMU capture in data/cmu is converted into an Interaction (JSON, one BVH per person,
+hitmm cannot generate "$text" yet: this version has no trained model and no generation
+pipeline (the samplers and the transformers' training are still to come). What works today is
+the motion layer, the data and the tokenizer's training; as a demonstration, the real two-person
+CMU capture in data/cmu is converted into an Interaction (JSON, one BVH per person,
 InterHuman-format .npy):
 
 MSG
