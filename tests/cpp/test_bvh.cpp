@@ -10,8 +10,11 @@
 #include "hitmm/motion/bvh.h"
 #include "hitmm/motion/errors.h"
 #include "hitmm/motion/skeleton.h"
+#include "test_errors.h"
 
 namespace {
+
+using hitmm::test::expect_error;
 
 namespace fs = std::filesystem;
 using Quat = std::array<double, 4>;
@@ -48,21 +51,6 @@ struct TempDir {
   std::string file(const std::string& name) const { return (path / name).string(); }
 };
 
-// Runs `call` and checks it throws exactly E with every one of `parts` in its message.
-template <class E, class F>
-void expect_error(F&& call, const std::vector<std::string>& parts) {
-  try {
-    call();
-    ADD_FAILURE() << "no exception; expected one mentioning '" << parts.front() << "'";
-  } catch (const E& e) {
-    const std::string message = e.what();
-    for (const std::string& part : parts) {
-      EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
-    }
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "wrong exception type: " << e.what();
-  }
-}
 
 void expect_bvh_error(const std::string& text, const std::vector<std::string>& parts) {
   expect_error<hitmm::FormatError>([&] { hitmm::parse_bvh(text, "bad.bvh"); }, parts);

@@ -12,8 +12,11 @@
 #include "hitmm/motion/atomic_file.h"
 #include "hitmm/motion/errors.h"
 #include "hitmm/motion/npy.h"
+#include "test_errors.h"
 
 namespace {
+
+using hitmm::test::expect_error;
 
 namespace fs = std::filesystem;
 
@@ -40,20 +43,6 @@ struct TempDir {
   }
 };
 
-template <class E, class F>
-void expect_error(F&& call, const std::vector<std::string>& parts) {
-  try {
-    call();
-    ADD_FAILURE() << "no exception; expected one mentioning '" << parts.front() << "'";
-  } catch (const E& e) {
-    const std::string message = e.what();
-    for (const std::string& part : parts) {
-      EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
-    }
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "wrong exception type: " << e.what();
-  }
-}
 
 // A .npy file built by hand: the given version, header dict and raw data bytes.
 std::string npy_bytes(int major, const std::string& dict, const std::string& data) {

@@ -6,19 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include "../test_errors.h"
 
 namespace hitmm::test {
 
-template <typename E, typename F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no exception of the expected type was thrown";
-  return "";
-}
 
 // A fresh directory removed at the end of the test.
 class ScratchDir {

@@ -10,9 +10,12 @@
 #include "hitmm/motion/errors.h"
 #include "hitmm/tokenizer/tokenizer_checkpoint.h"
 #include "tokenizer_test_support.h"
+#include "../test_errors.h"
 
 namespace hitmm {
 namespace {
+
+using test::message_of;
 
 using test::feature_batch;
 using test::tiny_config;
@@ -23,16 +26,6 @@ std::string temp_path(const std::string& name) {
   return (dir / name).string();
 }
 
-template <typename E, typename F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no exception of the expected type";
-  return "";
-}
 
 void train_steps(RvqVae& model, const test::FeatureBatch& batch, at::Generator& gen, int n) {
   model->train();

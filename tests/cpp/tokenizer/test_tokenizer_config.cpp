@@ -4,20 +4,13 @@
 
 #include "hitmm/motion/errors.h"
 #include "hitmm/tokenizer/tokenizer_config.h"
+#include "../test_errors.h"
 
 namespace hitmm {
 namespace {
 
-template <typename E, typename F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no exception thrown";
-  return "";
-}
+using test::message_of;
+
 
 TEST(TokenizerConfig, NamedConfigsAreValidAndHoldThePaperSizes) {
   auto paper = TokenizerConfig::named("paper");
