@@ -16,5 +16,6 @@ py::array tensor_to_numpy(const at::Tensor& tensor);
 at::Tensor numpy_to_tensor(const py::object& array, const char* name);
 
 void bind_motion(py::module_& m);
+void bind_pipeline(py::module_& m);
 
 }  // namespace hitmm::py_bind

@@ -32,12 +32,15 @@ at::Tensor numpy_to_tensor(const py::object& object, const char* name) {
 
 PYBIND11_MODULE(_hitmm, m) {
   namespace py = pybind11;
-  m.doc() = "hitmm native core: two-person interactions (motion layer, io, conversion)";
+  m.doc() = "hitmm native core: two-person interactions (motion layer, io, conversion, the Pipeline)";
   m.attr("__version__") = "0.1.0";
 
+  static py::exception<hitmm::Cancelled> cancelled(m, "Cancelled", PyExc_RuntimeError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
+    } catch (const hitmm::Cancelled& e) {
+      cancelled(e.what());
     } catch (const hitmm::InvalidArgument& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const hitmm::FormatError& e) {
@@ -54,4 +57,5 @@ PYBIND11_MODULE(_hitmm, m) {
         "Sets libtorch's intra-op thread count (n >= 1).");
   m.def("num_threads", &hitmm::num_threads, "libtorch's intra-op thread count.");
   hitmm::py_bind::bind_motion(m);
+  hitmm::py_bind::bind_pipeline(m);
 }

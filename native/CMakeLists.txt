@@ -7,11 +7,13 @@ add_library(hitmm_motion STATIC
   motion/rotations.cpp
   motion/kinematics.cpp
   motion/features.cpp
+  motion/root_relative.cpp
   motion/normalizer.cpp
   motion/interaction.cpp
   motion/interaction_io.cpp
   motion/atomic_file.cpp
   motion/checked_file.cpp
+  motion/module_file.cpp
   motion/bvh_read.cpp
   motion/bvh_write.cpp
   motion/npy.cpp
@@ -50,8 +52,22 @@ target_precompile_headers(hitmm_tokenizer PRIVATE <torch/torch.h>)
 # model: crossover merge/split, identity-aware PE, TMT, TRT, length estimator.
 include(model/sources.cmake)
 add_library(hitmm_model STATIC ${HITMM_MODEL_SOURCES})
-target_link_libraries(hitmm_model PUBLIC hitmm_tokenizer PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(hitmm_model PUBLIC hitmm_tokenizer hitmm_text PRIVATE nlohmann_json::nlohmann_json)
 target_precompile_headers(hitmm_model PRIVATE <torch/torch.h>)
+
+# sample: the mask and residual samplers, editing, the model folder and the Pipeline.
+add_library(hitmm_sample STATIC
+  sample/token_sampling.cpp
+  sample/mask_sampler.cpp
+  sample/residual_sampler.cpp
+  sample/edit_blend.cpp
+  sample/model_dir.cpp
+  sample/pipeline.cpp
+)
+target_link_libraries(hitmm_sample PUBLIC hitmm_model hitmm_motion PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(hitmm_sample PRIVATE
+  HITMM_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/default")
+target_precompile_headers(hitmm_sample PRIVATE <torch/torch.h>)
 
 # train: one trainer per stage, schedules, checkpoints.
 add_library(hitmm_train STATIC
@@ -61,8 +77,11 @@ add_library(hitmm_train STATIC
   train/tokenizer_eval.cpp
   train/tokenizer_trainer.cpp
   train/training_benchmark.cpp
+  train/train_data.cpp
+  train/token_dataset.cpp
+  train/generator_trainer.cpp
 )
-target_link_libraries(hitmm_train PUBLIC hitmm_data hitmm_tokenizer PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(hitmm_train PUBLIC hitmm_data hitmm_sample PRIVATE nlohmann_json::nlohmann_json)
 target_precompile_headers(hitmm_train PRIVATE <torch/torch.h>)
 
 # The hitmm command.
@@ -73,6 +92,7 @@ add_executable(hitmm
   cli/data_command.cpp
   cli/train_command.cpp
   cli/bench_command.cpp
+  cli/generate_command.cpp
 )
-target_link_libraries(hitmm PRIVATE hitmm_data hitmm_train CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(hitmm PRIVATE hitmm_data hitmm_sample hitmm_train CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(hitmm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

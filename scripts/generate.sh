@@ -1,24 +1,29 @@
 #!/usr/bin/env bash
 # The main job: set-up (scripts/setup.sh), then an interaction from a sentence.
 #   bash scripts/generate.sh "one person waves, the other waves back" [out_dir]
+# Writes into out_dir (default ./out): interaction.json and interaction_person{1,2}.bvh (hitmm
+# generate), interaction.blend (two characters animated by the Blender add-on) and preview.png
+# (6 frames side by side). Then scripts/edit.sh changes a stretch of it.
+# Environment: HITMM_SECONDS (default: the model decides), HITMM_SEED (default 0),
+# HITMM_MODEL_DIR (default models/default), HITMM_BUILD_DIR (default build),
+# HITMM_SKIP_SETUP=1 skips scripts/setup.sh (when it has run already).
 set -euo pipefail
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build_dir=${HITMM_BUILD_DIR:-$here/build}
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 text=${1:-"one person waves, the other waves back"}
 out=${2:-$here/out}
-bash "$here/scripts/setup.sh"
-hitmm="$build_dir/hitmm"
-if "$hitmm" --help | grep -q '^ *generate'; then
-  exec "$hitmm" generate --text "$text" --out "$out/interaction.json"
-fi
+setup
+mkdir -p "$out" && out=$(cd "$out" && pwd)
+args=(--text "$text" --seed "${HITMM_SEED:-0}" ${HITMM_SECONDS:+--seconds "$HITMM_SECONDS"})
+"$hitmm" generate "${args[@]}" --out "$out/interaction.json"
+"$hitmm" generate "${args[@]}" --out "$out/interaction.bvh"   # same seed: the same interaction
+blender_scene "$out/interaction.json" "$out/interaction.blend" "$out/preview.png"
 cat <<MSG
 
-hitmm cannot generate "$text" yet: this version has no trained model and no generation
-pipeline (the samplers and the transformers' training are still to come). What works today is
-the motion layer, the data and the tokenizer's training; as a demonstration, the real two-person
-CMU capture in data/cmu is converted into an Interaction (JSON, one BVH per person,
-InterHuman-format .npy):
-
+"$text":
+  $out/interaction.json          both persons (hitmm JSON: joints, rotations, contacts)
+  $out/interaction_person1.bvh   person 1 (BVH)
+  $out/interaction_person2.bvh   person 2 (BVH)
+  $out/interaction.blend         Blender scene: two rigged characters animated, camera, floor
+  $out/preview.png               filmstrip: 6 frames across the interaction
+Edit a stretch: bash scripts/edit.sh "the second person jumps" FROM TO [both|first|second] "$out"
 MSG
-"$hitmm" convert "$here/data/cmu/20_07.bvh" "$here/data/cmu/21_07.bvh" --out "$out" --name cmu_20_21_07 \
-  --text "two soldiers march side by side"

@@ -7,6 +7,7 @@ add_executable(hitmm_tests
   cpp/test_rotations.cpp
   cpp/test_kinematics.cpp
   cpp/test_features.cpp
+  cpp/test_root_relative.cpp
   cpp/test_interaction.cpp
   cpp/test_bvh.cpp
   cpp/test_npy.cpp
@@ -25,6 +26,7 @@ include(cpp/tokenizer/tests.cmake)
 include(cpp/train/tests.cmake)
 include(cpp/text/tests.cmake)
 include(cpp/model/tests.cmake)
+include(cpp/sample/tests.cmake)
 
 if(HITMM_BUILD_PYTHON)
   add_test(NAME python_tests

@@ -16,5 +16,7 @@ void add_synth_command(CLI::App& app);
 void add_data_command(CLI::App& app);
 void add_train_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_generate_command(CLI::App& app);
+void add_edit_command(CLI::App& app);
 
 }  // namespace hitmm::cli

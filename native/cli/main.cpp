@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
       if (threads > 0) hitmm::set_num_threads(threads);
     });
   });
+  hitmm::cli::add_generate_command(app);
+  hitmm::cli::add_edit_command(app);
   hitmm::cli::add_convert_command(app);
   hitmm::cli::add_synth_command(app);
   hitmm::cli::add_data_command(app);

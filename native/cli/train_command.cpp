@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "hitmm/train/generator_trainer.h"
 #include "hitmm/train/tokenizer_trainer.h"
 
 namespace hitmm::cli {
@@ -43,12 +44,47 @@ void add_tokenizer(CLI::App& train) {
   });
 }
 
+void add_generator_stage(CLI::App& train, GeneratorStage stage, const std::string& help) {
+  auto o = std::make_shared<GeneratorTrainOptions>();
+  o->stage = stage;
+  auto* cmd = train.add_subcommand(stage_name(stage), help);
+  if (stage != GeneratorStage::length) {
+    cmd->add_option("--config", o->config, "paper, default, or a config JSON file")->capture_default_str();
+  }
+  cmd->add_option("--data", o->data, "InterHuman-format folder(s); their train splits are merged")->required();
+  cmd->add_option("--model", o->model_dir, "the model folder: reads tokenizer.ckpt, writes this stage")->required();
+  cmd->add_option("--steps", o->steps, "training steps (the schedule's length)")->capture_default_str();
+  cmd->add_option("--batch", o->batch_size, "sequences per step")->capture_default_str();
+  cmd->add_option("--lr", o->lr, "peak learning rate")->capture_default_str();
+  cmd->add_option("--warmup", o->warmup, "linear warm-up steps")->capture_default_str();
+  cmd->add_option("--weight-decay", o->weight_decay, "AdamW weight decay")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the data order, masks and weights")->capture_default_str();
+  cmd->add_option("--checkpoint-every", o->checkpoint_every, "steps between checkpoints")->capture_default_str();
+  cmd->add_option("--stop-after", o->stop_after, "stop (with a checkpoint) after this step");
+  cmd->add_option("--max-minutes", o->max_minutes, "stop (with a checkpoint) after this wall time");
+  cmd->add_option("--crop-tokens", o->crop_tokens, "tmt/trt: train on windows of at most this many tokens per person (0 = whole clips)")
+      ->capture_default_str();
+  cmd->add_option("--note", o->recipe_note, "free text kept in the model's recipe");
+  cmd->add_flag("--resume", o->resume, "continue from <model>/<stage>.state when it exists");
+  cmd->add_flag("--quiet", o->quiet, "no progress bar");
+  cmd->callback([o] {
+    run_guarded("train " + stage_name(o->stage), [&] {
+      auto r = train_generator_stage(*o);
+      std::cout << (r.finished ? "finished" : "stopped") << " at step " << r.steps_done << " ("
+                << r.sequences_per_second << " sequences/s), loss " << r.last_loss << "\n";
+    });
+  });
+}
+
 }  // namespace
 
 void add_train_command(CLI::App& app) {
   auto* train = app.add_subcommand("train", "train a stage of the model");
   train->require_subcommand(1);
   add_tokenizer(*train);
+  add_generator_stage(*train, GeneratorStage::tmt, "the Temporal Masked Transformer and the text encoder (stage 2)");
+  add_generator_stage(*train, GeneratorStage::trt, "the Temporal Residual Transformer (stage 3)");
+  add_generator_stage(*train, GeneratorStage::length, "the length and placement estimators");
 }
 
 }  // namespace hitmm::cli

@@ -59,9 +59,11 @@ PairBatch make_pair_batch(const InterHumanDataset& data, const Normalizer& norma
   PairBatch batch;
   batch.features = at::zeros({options.batch_size, 2, longest, n_feature_dims});
   batch.lengths = at::empty({options.batch_size}, at::kLong);
+  batch.starts = at::empty({options.batch_size, 2, 2});
   for (int64_t i = 0; i < options.batch_size; ++i) {
     const auto& f = samples[static_cast<size_t>(i)].features;  // [2, L, 262]
-    batch.features[i].slice(1, 0, f.size(1)).copy_(normalizer.normalize(f));
+    batch.features[i].slice(1, 0, f.size(1)).copy_(normalizer.normalize(to_space(f, options.space)));
+    batch.starts[i].copy_(root_start(f));
     batch.lengths[i] = f.size(1);
     batch.captions.push_back(samples[static_cast<size_t>(i)].caption);
   }
@@ -89,8 +91,8 @@ WindowBatch make_window_batch(const InterHumanDataset& data, const Normalizer& n
     const int64_t person = std::uniform_int_distribution<int64_t>(0, 1)(rng);
     const int64_t last_start = sample.features.size(1) - options.window;
     const int64_t start = std::uniform_int_distribution<int64_t>(0, last_start)(rng);
-    batch.windows[i].copy_(
-        normalizer.normalize(sample.features[person].slice(0, start, start + options.window)));
+    auto window = sample.features[person].slice(0, start, start + options.window);  // [W, 262]
+    batch.windows[i].copy_(normalizer.normalize(to_space(window, options.space)));
   }
   return batch;
 }

@@ -108,13 +108,14 @@ void InterHumanDataset::append(const InterHumanDataset& other) {
   problems_.insert(problems_.end(), other.problems_.begin(), other.problems_.end());
 }
 
-Normalizer InterHumanDataset::fit_normalizer() const {
+Normalizer InterHumanDataset::fit_normalizer(FeatureSpace space) const {
   at::Tensor sum = at::zeros({n_feature_dims}, at::kDouble);
   at::Tensor sum_sq = at::zeros({n_feature_dims}, at::kDouble);
   int64_t count = 0;
   for (const auto& clip : clips_) {
     auto pair = encode_pair(clip.joints, clip.rotations);
-    auto f = at::cat({pair.person1, pair.person2}, 0).to(at::kDouble);  // [2(T-1), 262]
+    auto f = at::cat({to_space(pair.person1, space), to_space(pair.person2, space)}, 0)
+                 .to(at::kDouble);  // [2(T-1), 262]
     sum += f.sum(0);
     sum_sq += f.pow(2).sum(0);
     count += f.size(0);

@@ -10,4 +10,6 @@ set(HITMM_MODEL_SOURCES
   model/tmt.cpp
   model/trt.cpp
   model/length_estimator.cpp
+  model/placement_estimator.cpp
+  model/stage_files.cpp
 )

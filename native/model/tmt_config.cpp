@@ -86,7 +86,8 @@ TmtConfig TmtConfig::paper() {
   c.cond_dim = 512;  // a CLIP-sized sentence vector
   return c;
 }
-TmtConfig TmtConfig::default_config() { return sized<TmtConfig>("default", 192, 4, 4); }
+// CPU-sized: the TMT trains at about 1 s per 64 sequences on 2 cores (README, bench).
+TmtConfig TmtConfig::default_config() { return sized<TmtConfig>("default", 128, 2, 4); }
 
 TmtConfig TmtConfig::named(const std::string& name) {
   if (name == "paper") return paper();
@@ -120,7 +121,7 @@ TrtConfig TrtConfig::paper() {
   c.cond_dim = 512;
   return c;
 }
-TrtConfig TrtConfig::default_config() { return sized<TrtConfig>("default", 192, 4, 4); }
+TrtConfig TrtConfig::default_config() { return sized<TrtConfig>("default", 128, 2, 4); }
 
 TrtConfig TrtConfig::named(const std::string& name) {
   if (name == "paper") return paper();

@@ -8,4 +8,5 @@ set(HITMM_TOKENIZER_SOURCES
   tokenizer/tokenizer_losses.cpp
   tokenizer/rvq_vae.cpp
   tokenizer/tokenizer_checkpoint.cpp
+  tokenizer/motion_tokenizer.cpp
 )

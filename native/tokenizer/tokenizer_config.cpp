@@ -121,6 +121,7 @@ void LossConfig::validate() const {
   check_real(velocity, 0.0, 1e6, false, false, "loss.velocity");
   check_real(foot_contact, 0.0, 1e6, false, false, "loss.foot_contact");
   check_real(bone_length, 0.0, 1e6, false, false, "loss.bone_length");
+  check_real(trajectory, 0.0, 1e6, false, false, "loss.trajectory");
 }
 
 void TokenizerConfig::validate() const {
@@ -149,7 +150,8 @@ std::string TokenizerConfig::to_json() const {
                {"commitment", loss.commitment},
                {"velocity", loss.velocity},
                {"foot_contact", loss.foot_contact},
-               {"bone_length", loss.bone_length}};
+               {"bone_length", loss.bone_length},
+               {"trajectory", loss.trajectory}};
   return j.dump();
 }
 
@@ -186,6 +188,7 @@ TokenizerConfig TokenizerConfig::from_json(const std::string& text,
     r.real("velocity", c.loss.velocity);
     r.real("foot_contact", c.loss.foot_contact);
     r.real("bone_length", c.loss.bone_length);
+    r.real("trajectory", c.loss.trajectory);
   });
   root.finish();
   try {

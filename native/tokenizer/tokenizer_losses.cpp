@@ -44,6 +44,7 @@ std::vector<std::pair<std::string, double>> TokenizerLosses::values() const {
           {"velocity", velocity.item<double>()},
           {"foot_contact", foot_contact.item<double>()},
           {"bone_length", bone_length.item<double>()},
+          {"trajectory", trajectory.item<double>()},
           {"total", total.item<double>()}};
 }
 
@@ -101,9 +102,19 @@ TokenizerLosses tokenizer_losses(const at::Tensor& prediction, const at::Tensor&
   auto bone_err = (bone_lengths_of(pred_pos) - bone_lengths_of(gt_pos)).abs() / pos_scale;
   out.bone_length = masked_mean(bone_err, m.expand_as(bone_err));  // [B, T, 21]
 
+  auto root_steps = [&](const at::Tensor& metric) {  // [B, T, 262] -> [B, T, 2] pelvis X/Z steps
+    auto v = metric.narrow(-1, feature_block::velocities + 3 * pelvis, 3);
+    return at::stack({v.select(-1, 0), v.select(-1, 2)}, -1) * m;
+  };
+  auto traj_err = (at::cumsum(root_steps(prediction * std_f + mean_f), 1) -
+                   at::cumsum(root_steps(gt_metric), 1))
+                      .abs() /
+                  pos_scale;  // [B, T, 2]
+  out.trajectory = masked_mean(traj_err, m.expand_as(traj_err));
+
   out.total = weights.reconstruction * out.reconstruction + weights.commitment * out.commitment +
               weights.velocity * out.velocity + weights.foot_contact * out.foot_contact +
-              weights.bone_length * out.bone_length;
+              weights.bone_length * out.bone_length + weights.trajectory * out.trajectory;
   return out;
 }
 

@@ -8,12 +8,13 @@
 
 #include "hitmm/motion/features.h"
 #include "hitmm/motion/skeleton.h"
+#include "hitmm/tokenizer/motion_tokenizer.h"
 
 namespace hitmm {
 
 std::string TokenizerEval::to_json() const {
   nlohmann::json j = {{"name", name},         {"n_clips", n_clips},
-                      {"n_frames", n_frames}, {"mpjpe_mm", mpjpe_mm},
+                      {"n_frames", n_frames}, {"mpjpe_mm", mpjpe_mm}, {"local_mpjpe_mm", local_mpjpe_mm},
                       {"usage", usage},       {"perplexity", perplexity}};
   return j.dump(2);
 }
@@ -22,7 +23,8 @@ std::string TokenizerEval::summary() const {
   std::ostringstream out;
   out.setf(std::ios::fixed);
   out.precision(1);
-  out << name << ": MPJPE " << mpjpe_mm << " mm over " << n_clips << " clips; usage";
+  out << name << ": MPJPE " << mpjpe_mm << " mm (pose alone " << local_mpjpe_mm << " mm) over " << n_clips
+      << " clips; usage";
   for (double u : usage) out << " " << static_cast<int>(std::round(u * 100)) << "%";
   out << "; perplexity";
   for (double p : perplexity) out << " " << p;
@@ -37,7 +39,7 @@ TokenizerEval evaluate_tokenizer(RvqVae& model, const InterHumanDataset& data,
   model->eval();
   TokenizerEval out;
   out.name = name;
-  double error_sum = 0.0;
+  double error_sum = 0.0, local_sum = 0.0;
   std::vector<torch::Tensor> all_tokens;
   const int64_t n = max_clips < 0 ? static_cast<int64_t>(data.size())
                                   : std::min<int64_t>(max_clips, static_cast<int64_t>(data.size()));
@@ -46,16 +48,24 @@ TokenizerEval evaluate_tokenizer(RvqVae& model, const InterHumanDataset& data,
     auto pair = encode_pair(clip.joints, clip.rotations);
     auto features = torch::stack({pair.person1, pair.person2});       // [2, T-1, 262]
     const int64_t T = features.size(1);
-    auto tokens = model->encode(normalizer.normalize(features));      // [2, n, Q]
-    auto decoded = normalizer.denormalize(model->decode(tokens).narrow(1, 0, T));
+    auto coded = tokenize_motion(model, normalizer, features);             // [2, n, Q], [2, 2]
+    auto decoded = detokenize_motion(model, normalizer, coded.tokens, coded.starts).narrow(1, 0, T);
+    auto& tokens = coded.tokens;
     auto predicted = decoded.narrow(-1, feature_block::positions, 66).reshape({2, T, n_joints, 3});
     auto truth = features.narrow(-1, feature_block::positions, 66).reshape({2, T, n_joints, 3});
     error_sum += (predicted - truth).norm(2, -1).sum().item<double>();
+    auto root_xz = [](const torch::Tensor& p) {  // [2, T, 22, 3] -> pelvis X/Z per frame [2, T, 1, 3]
+      auto r = p.narrow(2, 0, 1).clone();
+      r.select(-1, 1).zero_();
+      return r;
+    };
+    local_sum += ((predicted - root_xz(predicted)) - (truth - root_xz(truth))).norm(2, -1).sum().item<double>();
     out.n_frames += 2 * T;
     all_tokens.push_back(tokens.reshape({-1, tokens.size(-1)}));
   }
   out.n_clips = n;
   out.mpjpe_mm = n > 0 ? 1000.0 * error_sum / static_cast<double>(out.n_frames * n_joints) : 0.0;
+  out.local_mpjpe_mm = n > 0 ? 1000.0 * local_sum / static_cast<double>(out.n_frames * n_joints) : 0.0;
   if (!all_tokens.empty()) {
     auto tokens = torch::cat(all_tokens).unsqueeze(0);                 // [1, N, Q]
     auto usage = code_usage(tokens, model->n_codes());                 // [Q, n_codes]

@@ -13,6 +13,7 @@
 #include "hitmm/tokenizer/tokenizer_checkpoint.h"
 #include "hitmm/train/lr_schedule.h"
 #include "hitmm/train/progress.h"
+#include "hitmm/train/train_data.h"
 #include "hitmm/train/training_state.h"
 
 namespace hitmm {
@@ -28,34 +29,11 @@ TokenizerConfig resolve_config(const std::string& config) {
   return TokenizerConfig::from_json(read_file(config), config);
 }
 
-InterHumanDataset load_all(const std::vector<std::string>& roots, const std::string& split) {
-  InterHumanDataset merged;
-  for (size_t i = 0; i < roots.size(); ++i) {
-    DatasetOptions o;
-    o.root = roots[i];
-    o.split = split;
-    o.skip_bad = true;
-    auto part = InterHumanDataset::load(o);
-    if (i == 0) {
-      merged = std::move(part);
-    } else {
-      merged.append(part);
-    }
-  }
-  return merged;
-}
-
 // Everything that must agree between a run and its resume.
 nlohmann::json run_identity(const TokenizerTrainOptions& o) {
   return {{"data", o.data},   {"steps", o.steps},         {"batch_size", o.batch_size},
           {"window", o.window}, {"lr", o.lr},             {"warmup", o.warmup},
           {"weight_decay", o.weight_decay}, {"seed", o.seed}};
-}
-
-void set_lr(torch::optim::AdamW& optimizer, double lr) {
-  for (auto& group : optimizer.param_groups()) {
-    static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
-  }
 }
 
 void write_evals(const std::string& path, const std::vector<TokenizerEval>& evals, int64_t step) {
@@ -88,10 +66,10 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
   const std::string model_path = (fs::path(options.out_dir) / "tokenizer.ckpt").string();
   const std::string eval_path = (fs::path(options.out_dir) / "tokenizer_eval.json").string();
 
-  InterHumanDataset train = load_all(options.data, "train");
-  InterHumanDataset test = load_all({options.data.front()}, "test");
+  InterHumanDataset train = load_training_data(options.data, "train");
+  InterHumanDataset test = load_training_data({options.data.front()}, "test");
   std::vector<std::pair<std::string, InterHumanDataset>> extra;
-  for (const auto& root : options.eval_data) extra.emplace_back(root, load_all({root}, "all"));
+  for (const auto& root : options.eval_data) extra.emplace_back(root, load_training_data({root}, "all"));
 
   torch::manual_seed(options.seed);  // the initial weights come from libtorch's default generator
   RvqVae model(config);
@@ -114,7 +92,7 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
     normalizer = Normalizer::from_json(info.normalizer_json, state_path);
     step = info.step;
   } else {
-    normalizer = train.fit_normalizer();
+    normalizer = train.fit_normalizer(FeatureSpace::root_relative);
   }
   const auto mean = normalizer.mean(), std = normalizer.std();
 
@@ -122,6 +100,7 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
   batches.batch_size = options.batch_size;
   batches.window = options.window;
   batches.seed = options.seed;
+  batches.space = FeatureSpace::root_relative;
   Prefetcher<WindowBatch> fetch(
       [&](int64_t k) { return make_window_batch(train, normalizer, batches, k); }, step);
   const LrSchedule schedule{options.lr, options.warmup, options.steps};
@@ -144,7 +123,7 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
   while (step < last) {
     if (options.max_minutes > 0 && bar.elapsed_seconds() > options.max_minutes * 60) break;
     WindowBatch batch = fetch.next();
-    set_lr(optimizer, schedule.at(step));
+    set_learning_rate(optimizer, schedule.at(step));
     auto out = model->forward(batch.windows, mean, std, generator);
     optimizer.zero_grad();
     out.losses.total.backward();

@@ -1,6 +1,10 @@
 """Headless Blender tests: run by ctest as
-blender -b --factory-startup --python-exit-code 1 --python tests/blender/run_tests.py
-Each test_* function runs; any failure makes Blender exit with code 1."""
+blender -b --factory-startup --python-exit-code 1 --python tests/blender/run_tests.py [-- -k WORD]
+Each test_* function here and in the test_*.py files beside this one runs (the add-on's tests,
+and test_generate.py for the tests that need the generator); -k WORD runs only the tests whose
+name contains WORD. Any failure makes Blender exit with code 1."""
+import glob
+import importlib
 import os
 import sys
 import traceback
@@ -38,8 +42,22 @@ def test_errors_arrive_as_python_exceptions():
         raise AssertionError("read_bvh of a missing file did not raise")
 
 
-def main():
+def collect():
+    here = os.path.dirname(os.path.abspath(__file__))
+    sys.path.insert(0, here)
     tests = [(n, f) for n, f in sorted(globals().items()) if n.startswith("test_") and callable(f)]
+    for path in sorted(glob.glob(os.path.join(here, "test_*.py"))):
+        module = importlib.import_module(os.path.splitext(os.path.basename(path))[0])
+        tests += [(n, f) for n, f in sorted(vars(module).items()) if n.startswith("test_") and callable(f)]
+    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    if "-k" in argv:
+        word = argv[argv.index("-k") + 1]
+        tests = [(n, f) for n, f in tests if word in n]
+    return tests
+
+
+def main():
+    tests = collect()
     failed = 0
     for name, fn in tests:
         try:

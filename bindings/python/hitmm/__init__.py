@@ -14,6 +14,7 @@ if sys.version_info[:2] != (3, 11):
 
 from ._hitmm import (  # noqa: E402
     Bvh,
+    Cancelled,
     Interaction,
     __version__,
     convert_pair,
@@ -26,9 +27,13 @@ from ._hitmm import (  # noqa: E402
     set_num_threads,
     write_interhuman_clip,
 )
+from .model import Model, load  # noqa: E402
 
 __all__ = [
     "Bvh",
+    "Cancelled",
+    "Model",
+    "load",
     "Interaction",
     "__version__",
     "convert_pair",

@@ -1,4 +1,4 @@
-from typing import List, Optional
+from typing import Callable, List, Optional, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -62,3 +62,23 @@ def read_interhuman_clip(root: str, id: str) -> Interaction: ...
 def write_interhuman_clip(root: str, id: str, interaction: Interaction, captions: List[str]) -> None: ...
 def set_num_threads(n: int) -> None: ...
 def num_threads() -> int: ...
+
+
+class Cancelled(RuntimeError): ...
+
+Progress = Optional[Callable[[float, str], Optional[bool]]]
+
+class Model:
+    fps: float
+    min_frames: int
+    max_frames: int
+    model_dir: str
+    def generate(self, text: str, seconds: Optional[float] = None, frames: Optional[int] = None,
+                 seed: int = 0, variations: int = 1, iterations: int = 12, cfg_tmt: float = 2.0,
+                 cfg_trt: float = 4.0, temperature: float = 1.0, top_k: int = 0,
+                 progress: Progress = None) -> Union[Interaction, List[Interaction]]: ...
+    def edit(self, interaction: Interaction, text: str, start: int, end: int, persons: str = "both",
+             seed: int = 0, iterations: int = 12, cfg_tmt: float = 2.0, cfg_trt: float = 4.0,
+             temperature: float = 1.0, top_k: int = 0, progress: Progress = None) -> Interaction: ...
+
+def load(model_dir: Optional[str] = None) -> Model: ...

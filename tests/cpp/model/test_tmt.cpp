@@ -31,14 +31,14 @@ TEST(TmtConfig, NamedConfigsValidateAndRoundTripThroughJson) {
   EXPECT_EQ(paper.heads, 6);
   EXPECT_EQ(paper.latent, 384);
   auto def = TmtConfig::named("default");
-  EXPECT_EQ(def.layers, 4);
-  EXPECT_EQ(def.latent, 192);
+  EXPECT_EQ(def.layers, 2);
+  EXPECT_EQ(def.latent, 128);
   paper.validate();
   def.validate();
   EXPECT_TRUE(TmtConfig::from_json(paper.to_json(), "paper.json") == paper);
   auto partial = TmtConfig::from_json(R"({"layers": 2, "dropout": 0.0})", "x.json");
   EXPECT_EQ(partial.layers, 2);
-  EXPECT_EQ(partial.latent, 192);
+  EXPECT_EQ(partial.latent, 128);
   EXPECT_THROW(TmtConfig::from_json(R"({"layer": 2})", "x.json"), FormatError);
   EXPECT_THROW(TmtConfig::from_json(R"({"layers": "two"})", "x.json"), FormatError);
   expect_invalid([] { TmtConfig::from_json(R"({"heads": 5})", "x.json"); }, "heads");
@@ -69,7 +69,8 @@ TEST(Tmt, DefaultConfigRunsAFullLengthBatch) {
   tmt->eval();
   torch::NoGradGuard no_grad;
   auto tokens = torch::full({2, 150}, 512, torch::kLong);  // all [MASK]
-  auto logits = tmt->guided_logits(tokens, longs({75, 40}), torch::zeros({2, 256}), 2.0, torch::tensor({false, true}));
+  auto cond = torch::zeros({2, tmt->config().cond_dim});
+  auto logits = tmt->guided_logits(tokens, longs({75, 40}), cond, 2.0, torch::tensor({false, true}));
   EXPECT_EQ(logits.sizes(), (std::vector<int64_t>{2, 150, 512}));
   EXPECT_TRUE(torch::isfinite(logits).all().item<bool>());
 }

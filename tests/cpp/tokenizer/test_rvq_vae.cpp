@@ -100,17 +100,17 @@ TEST(Tokenizer, ForwardReturnsReconstructionTokensAndNamedLosses) {
   EXPECT_TRUE(out.tokens[1].narrow(0, 3, 2).eq(-1).all().item<bool>());
   EXPECT_EQ(out.n_active_layers, 3);
   auto values = out.losses.values();
-  ASSERT_EQ(values.size(), 6u);
+  ASSERT_EQ(values.size(), 7u);
   double weighted = 0;
   const auto& w = model->config().loss;
   const double weights[] = {w.reconstruction, w.commitment, w.velocity, w.foot_contact,
-                            w.bone_length};
-  for (size_t i = 0; i < 5; ++i) {
+                            w.bone_length, w.trajectory};
+  for (size_t i = 0; i < 6; ++i) {
     EXPECT_TRUE(std::isfinite(values[i].second)) << values[i].first;
     EXPECT_GE(values[i].second, 0.0) << values[i].first;
     weighted += weights[i] * values[i].second;
   }
-  EXPECT_NEAR(values[5].second, weighted, 1e-4 * std::max(1.0, weighted));
+  EXPECT_NEAR(values[6].second, weighted, 1e-4 * std::max(1.0, weighted));
   out.losses.total.backward();
   for (const auto& p : model->parameters()) ASSERT_TRUE(p.grad().defined());
 }
@@ -124,6 +124,7 @@ TEST(Tokenizer, LossesVanishForAPerfectPredictionAndPenaliseFootSliding) {
   EXPECT_NEAR(perfect.reconstruction.item<double>(), 0.0, 1e-7);
   EXPECT_NEAR(perfect.velocity.item<double>(), 0.0, 1e-6);
   EXPECT_NEAR(perfect.bone_length.item<double>(), 0.0, 1e-6);
+  EXPECT_NEAR(perfect.trajectory.item<double>(), 0.0, 1e-6);
   // Every frame in contact: sliding the left foot along x raises the foot-contact term.
   auto raw = batch.normalizer.denormalize(batch.features);
   raw.narrow(-1, 258, 4).fill_(1.0);

@@ -153,9 +153,10 @@ TEST_F(CheckpointRefusal, WrongKindOrVersionIsRefused) {
   refusal(batch_.normalizer.to_json());
 
   const std::string future = temp_path("future.tok");
-  write_envelope(future, model_->config(), model_, batch_.normalizer.to_json(), 2);
+  const int next = tokenizer_format_version + 1;
+  write_envelope(future, model_->config(), model_, batch_.normalizer.to_json(), next);
   msg = message_of<FormatError>([&] { load_tokenizer(future); });
-  EXPECT_NE(msg.find("format version 2"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("format version " + std::to_string(next)), std::string::npos) << msg;
 }
 
 TEST_F(CheckpointRefusal, WeightsThatDoNotMatchTheConfigAreRefused) {

@@ -17,12 +17,14 @@
 #include "hitmm/data/augment.h"
 #include "hitmm/data/interhuman_dataset.h"
 #include "hitmm/motion/normalizer.h"
+#include "hitmm/motion/root_relative.h"
 
 namespace hitmm {
 
 struct PairBatch {
   at::Tensor features;   // [B, 2, L_max, 262] normalised, zero after each sample's length
   at::Tensor lengths;    // [B] int64 feature frames per sample
+  at::Tensor starts;     // [B, 2, 2] each person's frame-0 pelvis X/Z, metres (root_start)
   std::vector<std::string> captions;
 };
 
@@ -34,6 +36,7 @@ struct BatchOptions {
   int64_t batch_size = 32;
   int64_t window = 64;          // WindowBatch frames
   uint64_t seed = 0;
+  FeatureSpace space = FeatureSpace::absolute;  // the form normalised (the normaliser's own)
   AugmentOptions augment;
 };
 

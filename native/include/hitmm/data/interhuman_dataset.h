@@ -13,6 +13,7 @@
 #include <ATen/core/Tensor.h>
 
 #include "hitmm/motion/normalizer.h"
+#include "hitmm/motion/root_relative.h"
 
 namespace hitmm {
 
@@ -50,7 +51,8 @@ class InterHumanDataset {
 
   // Per-dimension statistics of the 262-d features of both persons (person 2 in person 1's frame)
   // over every clip, without augmentation.
-  Normalizer fit_normalizer() const;
+  // Statistics of both persons' features in `space` over every clip.
+  Normalizer fit_normalizer(FeatureSpace space = FeatureSpace::absolute) const;
 
  private:
   DatasetOptions options_;

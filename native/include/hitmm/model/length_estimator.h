@@ -18,7 +18,7 @@ namespace hitmm {
 
 struct LengthEstimatorConfig {
   std::string name = "default";
-  int64_t cond_dim = 256;  // text condition Dt
+  int64_t cond_dim = 128;  // text condition Dt (the built-in text encoder's width)
   int64_t hidden = 256;
   double dropout = 0.1;
   int64_t min_tokens = 3;   // 15 frames / 4

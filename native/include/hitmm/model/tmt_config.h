@@ -6,7 +6,7 @@
 // cond_dim is the text layer's sentence-vector size Dt and must match it.
 //
 // Named configs: "paper" (HiTMM's sizes: TMT 6 layers / 6 heads / 384, TRT 8 / 8 / 384) and
-// "default" (sized for a 2-core CPU: TMT 4 / 4 / 192, TRT 4 / 4 / 192). Where the paper is silent
+// "default" (sized for a 2-core CPU: TMT 2 / 4 / 128, TRT 2 / 4 / 128). Where the paper is silent
 // MoMask's choice is used: ff = 4 x latent, dropout 0.1, cond dropout 10% (TMT) and 20% (TRT).
 #pragma once
 #include <cstdint>
@@ -16,13 +16,13 @@ namespace hitmm {
 
 struct TmtConfig {
   std::string name = "default";
-  int64_t latent = 192;          // model width D
-  int64_t layers = 4;            // blocks, each temporal AdaLN attention + interactive attention
+  int64_t latent = 128;          // model width D
+  int64_t layers = 2;            // blocks, each temporal AdaLN attention + interactive attention
   int64_t heads = 4;             // attention heads (latent must be a multiple)
-  int64_t ff = 768;              // FFN hidden width
+  int64_t ff = 512;              // FFN hidden width
   double dropout = 0.1;          // attention-weight, FFN and residual dropout
   int64_t n_codes = 512;         // codes of the tokenizer's base layer
-  int64_t cond_dim = 256;        // text condition Dt
+  int64_t cond_dim = 128;        // text condition Dt (the built-in text encoder's width)
   int64_t max_tokens = 150;      // longest interleaved sequence 2n
   double cond_drop_prob = 0.1;   // training: probability of the null condition (CFG)
 
@@ -42,14 +42,14 @@ struct TmtConfig {
 
 struct TrtConfig {
   std::string name = "default";
-  int64_t latent = 192;
-  int64_t layers = 4;
+  int64_t latent = 128;
+  int64_t layers = 2;
   int64_t heads = 4;
-  int64_t ff = 768;
+  int64_t ff = 512;
   double dropout = 0.1;
   int64_t n_codes = 512;         // codes per quantizer layer
   int64_t n_quantizers = 6;      // Q = V + 1 layers of the tokenizer; the TRT predicts 1..V
-  int64_t cond_dim = 256;
+  int64_t cond_dim = 128;
   int64_t max_tokens = 150;      // longest interleaved sequence 2n (the 2 prefix tokens excluded)
   double cond_drop_prob = 0.2;
 

@@ -2,6 +2,7 @@
 // InvalidArgument: a caller passed a value outside what is allowed (bindings: ValueError).
 // FormatError: a file's content is malformed (bindings: ValueError); the message names the file.
 // IoError: a file cannot be opened, read or written (bindings: RuntimeError).
+// Cancelled: a progress callback asked to stop (bindings: hitmm.Cancelled, a RuntimeError).
 #pragma once
 #include <stdexcept>
 #include <string>
@@ -18,6 +19,9 @@ struct FormatError : Error {
   using Error::Error;
 };
 struct IoError : Error {
+  using Error::Error;
+};
+struct Cancelled : Error {
   using Error::Error;
 };
 

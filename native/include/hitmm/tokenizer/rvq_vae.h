@@ -1,6 +1,6 @@
 // The single-person RVQ-VAE tokenizer, shared by both persons of an interaction.
 //
-//   features [B, T, 262] (normalised) --encode--> tokens [B, n, Q] int64, n = ceil(T / 4)
+//   features [B, T, 262] (normalised, root-relative form: motion/root_relative.h) --encode--> tokens [B, n, Q] int64, n = ceil(T / 4)
 //   tokens   [B, n, Q]                --decode--> features [B, 4n, 262] (normalised)
 // (4 = downsampling() = 2^down_t; Q = n_layers(), layer 0 is the base layer.)
 //

@@ -21,7 +21,8 @@
 namespace hitmm {
 
 constexpr const char* tokenizer_kind = "hitmm.tokenizer";
-constexpr int tokenizer_format_version = 1;
+// Version 2: the normaliser and the model are in the root-relative feature form (root_relative.h).
+constexpr int tokenizer_format_version = 2;
 
 struct LoadedTokenizer {
   RvqVae model{nullptr};   // in eval mode

@@ -44,6 +44,7 @@ struct LossConfig {
   double velocity = 0.5;        // position differences vs ground truth, in velocity-std units
   double foot_contact = 0.5;    // foot joint speed where the ground-truth contact is 1
   double bone_length = 0.5;     // bone lengths vs ground truth, in position-std units
+  double trajectory = 0.5;      // integrated pelvis X/Z path vs ground truth, position-std units
 
   void validate() const;
 };

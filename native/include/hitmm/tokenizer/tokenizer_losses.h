@@ -12,6 +12,9 @@
 //                   those (joint, frame) entries, 0 when there are none.
 //   bone_length     |len_pred - len_gt| / mean(std_pos) for the 21 bones (joint, parent); mean
 //                   over real frames.
+//   trajectory      |traj_pred - traj_gt| / mean(std_pos), traj[t] = sum_{s<t} of the pelvis X/Z
+//                   velocity channels (where the body goes; in the root-relative form the velocity
+//                   channels are the only carrier of it). Mean over real frames and X/Z.
 //   total           sum of each term times its LossConfig weight.
 // Every term is an unweighted scalar; only total is weighted.
 #pragma once
@@ -31,6 +34,7 @@ struct TokenizerLosses {
   at::Tensor velocity;
   at::Tensor foot_contact;
   at::Tensor bone_length;
+  at::Tensor trajectory;
   at::Tensor total;
 
   // ("reconstruction", value), ... ("total", value) for logging.

@@ -1,0 +1,77 @@
+"""hitmm.load() and the Model it returns: generate and edit with keyword arguments."""
+import os
+import warnings
+from typing import Callable, List, Optional, Union
+
+from . import _hitmm
+
+Progress = Optional[Callable[[float, str], Optional[bool]]]
+
+
+def bundled_model_dir() -> str:
+    """The default model: a ``model`` folder beside this package (the Blender add-on ships one),
+    else $HITMM_MODEL_DIR, else the one in the source tree."""
+    here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "model")
+    if os.path.isfile(os.path.join(here, "manifest.json")) and not os.environ.get("HITMM_MODEL_DIR"):
+        return here
+    return _hitmm.default_model_dir()
+
+
+class Model:
+    """A loaded hitmm model. Thread-safe: calls from several threads give what sequential calls
+    give. The model runs with the GIL released."""
+
+    def __init__(self, model_dir: Optional[str] = None):
+        self._pipeline = _hitmm.Pipeline(model_dir or bundled_model_dir())
+
+    @property
+    def fps(self) -> float:
+        return self._pipeline.fps
+
+    @property
+    def min_frames(self) -> int:
+        return self._pipeline.min_frames
+
+    @property
+    def max_frames(self) -> int:
+        return self._pipeline.max_frames
+
+    @property
+    def model_dir(self) -> str:
+        return self._pipeline.model_dir
+
+    def generate(self, text: str, seconds: Optional[float] = None, frames: Optional[int] = None,
+                 seed: int = 0, variations: int = 1, iterations: int = 12, cfg_tmt: float = 2.0,
+                 cfg_trt: float = 4.0, temperature: float = 1.0, top_k: int = 0,
+                 progress: Progress = None) -> Union["_hitmm.Interaction", List["_hitmm.Interaction"]]:
+        """A two-person interaction from a sentence. Give seconds or frames (30 fps), or neither to
+        let the model choose the length from the text. variations > 1 returns a list.
+        progress(fraction, stage) may return False to cancel (raises hitmm.Cancelled).
+        Bad arguments raise ValueError naming the argument and its allowed range."""
+        if seconds is not None and frames is not None:
+            raise ValueError("give seconds or frames, not both")
+        result, notes = self._pipeline.generate(
+            text, int(frames or 0), float(seconds or 0.0), int(seed), int(variations), int(iterations),
+            float(cfg_tmt), float(cfg_trt), float(temperature), int(top_k), progress)
+        for note in notes:
+            warnings.warn(note, stacklevel=2)
+        return result[0] if variations == 1 else result
+
+    def edit(self, interaction: "_hitmm.Interaction", text: str, start: int, end: int,
+             persons: str = "both", seed: int = 0, iterations: int = 12, cfg_tmt: float = 2.0,
+             cfg_trt: float = 4.0, temperature: float = 1.0, top_k: int = 0,
+             progress: Progress = None) -> "_hitmm.Interaction":
+        """Regenerates frames [start, end) of an interaction for `text`; persons is "both",
+        "first" or "second" (the other person is kept). Frames outside the region are returned
+        unchanged."""
+        result, notes = self._pipeline.edit(
+            interaction, text, int(start), int(end), persons, int(seed), int(iterations),
+            float(cfg_tmt), float(cfg_trt), float(temperature), int(top_k), progress)
+        for note in notes:
+            warnings.warn(note, stacklevel=2)
+        return result[0]
+
+
+def load(model_dir: Optional[str] = None) -> Model:
+    """Loads a model folder; None = the bundled default model."""
+    return Model(model_dir)

@@ -1,0 +1,44 @@
+"""A model call on a worker thread (the native calls release the GIL, so Blender's UI keeps
+running), with progress and cancellation through hitmm's progress callback. No bpy."""
+import threading
+
+
+class Job:
+    def __init__(self, work):
+        """work(progress) -> result; progress(fraction, stage) returns False once cancelled."""
+        self._work = work
+        self.fraction = 0.0
+        self.stage = "starting"
+        self.result = None
+        self.error = None
+        self.cancelled = False
+        self._done = threading.Event()
+        self._thread = None
+
+    def progress(self, fraction, stage=""):
+        self.fraction, self.stage = float(fraction), stage or self.stage
+        return not self.cancelled
+
+    def cancel(self):
+        self.cancelled = True
+
+    def run(self):
+        try:
+            self.result = self._work(self.progress)
+        except BaseException as e:  # handed to the main thread, which reports it
+            self.error = e
+        finally:
+            self._done.set()
+        return self
+
+    def start(self):
+        self._thread = threading.Thread(target=self.run, name="hitmm job", daemon=True)
+        self._thread.start()
+        return self
+
+    @property
+    def done(self):
+        return self._done.is_set()
+
+    def wait(self, timeout=None):
+        return self._done.wait(timeout)

@@ -1,0 +1,324 @@
+"""Operators: generate, edit, cancel, load an interaction file, create characters, auto-map,
+re-apply, accept and revert a take. Model calls run on a worker thread driven by a modal timer
+(synchronously in background mode); every operator is one undo step and leaves the scene as it
+was when it fails."""
+import bpy
+from bpy.props import EnumProperty, StringProperty
+from bpy_extras.io_utils import ImportHelper
+
+from . import characters, native, rig_data, scene_takes
+from .jobs import Job
+from .properties import PRESET_ITEMS
+from .rigmath import takes
+
+running_job = None
+
+
+def _model_dir(context):
+    addon = context.preferences.addons.get(__package__)
+    path = getattr(addon.preferences, "model_dir", "") if addon else ""
+    return bpy.path.abspath(path) if path else None
+
+
+def _active_take(scene):
+    s = scene.hitmm
+    return s.takes[s.active_take] if 0 <= s.active_take < len(s.takes) else None
+
+
+def _is_cancel(job):
+    cancelled = getattr(native.hitmm, "Cancelled", None)
+    return job.cancelled or (cancelled is not None and isinstance(job.error, cancelled))
+
+
+class _ModelJob:
+    """Shared run machinery: prepare() validates and returns the work (run on the thread),
+    finish() applies the result on the main thread and returns a message."""
+    bl_options = {'REGISTER', 'UNDO'}
+    verb = "Working"
+
+    @classmethod
+    def poll(cls, context):
+        if native.load() is None:
+            cls.poll_message_set(native.problem or "hitmm is not available")
+            return False
+        if context.scene.hitmm.running:
+            cls.poll_message_set("HiTMM is already running")
+            return False
+        return True
+
+    def execute(self, context):
+        global running_job
+        try:
+            work = self.prepare(context)
+        except (ValueError, RuntimeError) as e:
+            self.report({'ERROR'}, f"HiTMM: {e}")
+            return {'CANCELLED'}
+        job = Job(work)
+        if bpy.app.background or not context.window_manager.windows:
+            return self._conclude(context, job.run())
+        running_job = self._job = job.start()
+        s = context.scene.hitmm
+        s.running, s.status = True, f"{self.verb}…"
+        wm = context.window_manager
+        wm.progress_begin(0, 100)
+        self._timer = wm.event_timer_add(0.1, window=context.window)
+        wm.modal_handler_add(self)
+        return {'RUNNING_MODAL'}
+
+    def modal(self, context, event):
+        job = self._job
+        if event.type == 'ESC' and event.value == 'PRESS':
+            job.cancel()
+            return {'RUNNING_MODAL'}
+        if event.type != 'TIMER':
+            return {'PASS_THROUGH'}
+        s = context.scene.hitmm
+        s.status = f"{self.verb}: {job.stage} {100 * job.fraction:.0f}%" + (" (cancelling)" if job.cancelled else "")
+        context.window_manager.progress_update(int(100 * job.fraction))
+        for area in context.screen.areas if context.screen else ():
+            if area.type == 'VIEW_3D':
+                area.tag_redraw()
+        if not job.done:
+            return {'PASS_THROUGH'}
+        return self._conclude(context, job)
+
+    def _stop(self, context):
+        global running_job
+        if getattr(self, "_timer", None) is not None:
+            context.window_manager.event_timer_remove(self._timer)
+            context.window_manager.progress_end()
+            self._timer = None
+        running_job = None
+        context.scene.hitmm.running = False
+
+    def _conclude(self, context, job):
+        self._stop(context)
+        s = context.scene.hitmm
+        if job.error is not None or job.cancelled:
+            if _is_cancel(job):
+                s.status = "Cancelled"
+                self.report({'WARNING'}, "HiTMM: cancelled; nothing was changed")
+            else:
+                s.status = f"Failed: {job.error}"
+                self.report({'ERROR'}, f"HiTMM: {job.error}")
+            return {'CANCELLED'}
+        try:
+            message = self.finish(context, job.result)
+        except (ValueError, RuntimeError) as e:
+            s.status = f"Failed: {e}"
+            self.report({'ERROR'}, f"HiTMM: {e}")
+            return {'CANCELLED'}
+        s.status = message
+        self.report({'INFO'}, message)
+        return {'FINISHED'}
+
+
+class HITMM_OT_generate(_ModelJob, bpy.types.Operator):
+    """Generate a two-person interaction from the prompt and put it on both characters"""
+    bl_idname = "hitmm.generate"
+    bl_label = "Generate"
+    verb = "Generating"
+
+    def prepare(self, context):
+        s = context.scene.hitmm
+        prompt = s.prompt.strip()
+        if not prompt:
+            raise ValueError("Type a prompt first")
+        scene_takes.check_characters(context.scene)
+        model_dir = _model_dir(context)
+        args = dict(seconds=None if s.automatic_length else s.seconds, seed=s.seed, variations=s.variations,
+                    iterations=s.iterations, cfg_tmt=s.cfg_tmt, cfg_trt=s.cfg_trt,
+                    temperature=s.temperature, top_k=s.top_k)
+        return lambda progress: native.get_model(model_dir).generate(prompt, progress=progress, **args)
+
+    def finish(self, context, result):
+        results = result if isinstance(result, (list, tuple)) else [result]
+        scene = context.scene
+        first = len(scene.hitmm.takes)
+        for inter in results:
+            scene_takes.add_generated(scene, inter)
+        scene.hitmm.active_take = first
+        return f"Generated {len(results)} take{'s' if len(results) > 1 else ''} of '{takes.short(results[0].text)}'"
+
+
+def edit_range(scene, take):
+    """The interaction frames [start, end) picked by the preview range or by two markers."""
+    s = scene.hitmm
+    if s.edit_range == 'PREVIEW':
+        if not scene.use_preview_range:
+            raise ValueError("Set a preview range first (Timeline: View > Set Preview Range)")
+        a, b = scene.frame_preview_start, scene.frame_preview_end
+    else:
+        markers = [m for m in scene.timeline_markers if m.select]
+        if len(markers) != 2:
+            markers = list(scene.timeline_markers)
+        if len(markers) != 2:
+            raise ValueError("Select two markers (or have exactly two) to mark the range to edit")
+        a, b = (m.frame for m in markers)
+    return takes.interaction_range(a, b, take.first_frame, take.n_frames)
+
+
+EDIT_PERSONS = {"both": (0, 1), "first": (0,), "second": (1,)}
+
+
+class HITMM_OT_edit(_ModelJob, bpy.types.Operator):
+    """Regenerate a frame range of the active take with a new prompt, as a new take"""
+    bl_idname = "hitmm.edit"
+    bl_label = "Edit Range"
+    verb = "Editing"
+
+    def prepare(self, context):
+        scene = context.scene
+        s = scene.hitmm
+        take = _active_take(scene)
+        if take is None:
+            raise ValueError("There is no take to edit: generate or load an interaction first")
+        prompt = s.edit_prompt.strip()
+        if not prompt:
+            raise ValueError("Type the new prompt for the range first")
+        start, end = edit_range(scene, take)
+        scene_takes.check_characters(scene)
+        inter = scene_takes.load_interaction(take.interaction)
+        self._base, self._range, self._persons = take.name, (start, end), EDIT_PERSONS[s.edit_persons]
+        model_dir = _model_dir(context)
+        args = dict(persons=s.edit_persons, seed=s.seed, iterations=s.iterations, cfg_tmt=s.cfg_tmt,
+                    cfg_trt=s.cfg_trt, temperature=s.temperature, top_k=s.top_k)
+        return lambda progress: native.get_model(model_dir).edit(inter, prompt, start, end, progress=progress, **args)
+
+    def finish(self, context, result):
+        _, base = scene_takes.find_take(context.scene, self._base)
+        if base is None:
+            raise ValueError(f"the take '{self._base}' is gone")
+        take = scene_takes.add_edit(context.scene, base, result, self._persons, *self._range)
+        return f"New take '{take.name}': Accept to keep it, Revert to go back to '{base.name}'"
+
+
+class HITMM_OT_cancel(bpy.types.Operator):
+    """Stop the running generation (nothing is changed)"""
+    bl_idname = "hitmm.cancel"
+    bl_label = "Cancel"
+
+    def execute(self, context):
+        if running_job is not None:
+            running_job.cancel()
+        return {'FINISHED'}
+
+
+class HITMM_OT_load_interaction(bpy.types.Operator, ImportHelper):
+    """Load a hitmm interaction (.json) and put it on both characters as a new take"""
+    bl_idname = "hitmm.load_interaction"
+    bl_label = "Load Interaction"
+    bl_options = {'REGISTER', 'UNDO'}
+    filename_ext = ".json"
+    filter_glob: StringProperty(default="*.json", options={'HIDDEN'})
+
+    @classmethod
+    def poll(cls, context):
+        return native.load() is not None
+
+    def execute(self, context):
+        try:
+            inter = native.load().load_json(self.filepath)
+            take = scene_takes.add_generated(context.scene, inter)
+        except (ValueError, RuntimeError) as e:
+            self.report({'ERROR'}, f"HiTMM: {e}")
+            return {'CANCELLED'}
+        self.report({'INFO'}, f"Loaded '{take.name}' ({inter.n_frames} frames)")
+        return {'FINISHED'}
+
+
+class HITMM_OT_create_characters(bpy.types.Operator):
+    """Add two characters and use them as Person 1 and Person 2"""
+    bl_idname = "hitmm.create_characters"
+    bl_label = "Create Characters"
+    bl_options = {'REGISTER', 'UNDO'}
+    kind: EnumProperty(name="Kind", items=[('SCENE', "As in the panel", ""), ('SMPL', "SMPL armatures", ""),
+                                           ('RIGIFY', "Rigify metarigs", "")])
+
+    def execute(self, context):
+        s = context.scene.hitmm
+        kind = s.character_kind if self.kind == 'SCENE' else self.kind
+        if context.object is not None and context.object.mode != 'OBJECT':
+            bpy.ops.object.mode_set(mode='OBJECT')
+        try:
+            rigs = characters.create_pair(context, kind)
+        except RuntimeError as e:
+            self.report({'ERROR'}, f"HiTMM: {e}")
+            return {'CANCELLED'}
+        s.person1, s.person2 = rigs
+        return {'FINISHED'}
+
+
+class HITMM_OT_auto_map(bpy.types.Operator):
+    """Fill the bone mapping of the chosen character from a name preset"""
+    bl_idname = "hitmm.auto_map"
+    bl_label = "Auto-Map Bones"
+    bl_options = {'REGISTER', 'UNDO'}
+    preset: EnumProperty(name="Preset", items=PRESET_ITEMS)
+
+    def execute(self, context):
+        s = context.scene.hitmm
+        obj = scene_takes.characters(context.scene)[int(s.mapping_person)]
+        if obj is None or obj.type != 'ARMATURE':
+            self.report({'ERROR'}, "HiTMM: choose the character's armature first")
+            return {'CANCELLED'}
+        preset = rig_data.fill_mapping(obj, self.preset)
+        found = len(rig_data.mapping_of(obj))
+        self.report({'INFO'}, f"{obj.name}: {found} of 22 joints mapped ({preset or 'no preset matched'})")
+        return {'FINISHED'}
+
+
+class HITMM_OT_reapply_take(bpy.types.Operator):
+    """Retarget the active take again (after changing a character or its bone mapping)"""
+    bl_idname = "hitmm.reapply_take"
+    bl_label = "Re-apply Take"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    def execute(self, context):
+        take = _active_take(context.scene)
+        if take is None:
+            self.report({'ERROR'}, "HiTMM: there is no take")
+            return {'CANCELLED'}
+        try:
+            scene_takes.reapply(context.scene, take)
+        except (ValueError, RuntimeError) as e:
+            self.report({'ERROR'}, f"HiTMM: {e}")
+            return {'CANCELLED'}
+        return {'FINISHED'}
+
+
+class HITMM_OT_accept_take(bpy.types.Operator):
+    """Keep the edited take"""
+    bl_idname = "hitmm.accept_take"
+    bl_label = "Accept"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    @classmethod
+    def poll(cls, context):
+        take = _active_take(context.scene)
+        return take is not None and take.pending
+
+    def execute(self, context):
+        scene_takes.accept(context.scene, _active_take(context.scene))
+        return {'FINISHED'}
+
+
+class HITMM_OT_revert_take(bpy.types.Operator):
+    """Drop the edited take and go back to the take it was made from"""
+    bl_idname = "hitmm.revert_take"
+    bl_label = "Revert"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    @classmethod
+    def poll(cls, context):
+        take = _active_take(context.scene)
+        return take is not None and take.pending
+
+    def execute(self, context):
+        scene_takes.revert(context.scene, _active_take(context.scene))
+        return {'FINISHED'}
+
+
+classes = (HITMM_OT_generate, HITMM_OT_edit, HITMM_OT_cancel, HITMM_OT_load_interaction,
+           HITMM_OT_create_characters, HITMM_OT_auto_map, HITMM_OT_reapply_take,
+           HITMM_OT_accept_take, HITMM_OT_revert_take)

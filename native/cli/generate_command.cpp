@@ -1,0 +1,131 @@
+// hitmm generate / hitmm edit: the Pipeline from the command line.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "commands.h"
+#include "hitmm/motion/errors.h"
+#include "hitmm/motion/interaction_io.h"
+#include "hitmm/motion/npy.h"
+#include "hitmm/sample/pipeline.h"
+
+namespace hitmm::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+void add_sampling_options(CLI::App& cmd, SamplingOptions& s) {
+  cmd.add_option("--iterations", s.iterations, "TMT decoding iterations [1, 100]")->capture_default_str();
+  cmd.add_option("--cfg-tmt", s.cfg_tmt, "guidance scale of the base layer [0, 50]")->capture_default_str();
+  cmd.add_option("--cfg-trt", s.cfg_trt, "guidance scale of the residual layers [0, 50]")->capture_default_str();
+  cmd.add_option("--temperature", s.temperature, "sampling temperature [0, 10]; 0 = most likely code")
+      ->capture_default_str();
+  cmd.add_option("--top-k", s.top_k, "sample among the k most likely codes (0 = all)")->capture_default_str();
+}
+
+// FILE.json -> FILE.json; FILE.bvh -> FILE_person1.bvh + FILE_person2.bvh; FILE.npy -> joints
+// [2, T, 22, 3]. Variation v > 0 of several gets "_v<v>" before the extension.
+std::vector<std::string> write_output(const Interaction& inter, const std::string& out, int64_t v, int64_t count) {
+  const fs::path path(out);
+  const std::string ext = path.extension().string();
+  std::string stem = (path.parent_path() / path.stem()).string();
+  if (count > 1) stem += "_v" + std::to_string(v + 1);
+  if (!path.parent_path().empty()) fs::create_directories(path.parent_path());
+  if (ext == ".json") {
+    save_interaction_json(inter, stem + ".json");
+    return {stem + ".json"};
+  }
+  if (ext == ".bvh") {
+    std::vector<std::string> written;
+    for (int p = 0; p < n_persons; ++p) {
+      written.push_back(stem + "_person" + std::to_string(p + 1) + ".bvh");
+      save_interaction_bvh(inter, p, written.back());
+    }
+    return written;
+  }
+  if (ext == ".npy") {
+    write_npy(stem + ".npy", inter.joints);
+    return {stem + ".npy"};
+  }
+  throw InvalidArgument("--out " + out + ": the extension must be .json, .bvh or .npy");
+}
+
+void check_out(const std::string& out) {
+  const auto ext = fs::path(out).extension().string();
+  if (ext != ".json" && ext != ".bvh" && ext != ".npy") {
+    throw InvalidArgument("--out " + out + ": the extension must be .json, .bvh or .npy");
+  }
+}
+
+void report(const GenerateResult& r, const std::string& out, double seconds) {
+  for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
+  const int64_t count = static_cast<int64_t>(r.interactions.size());
+  for (int64_t v = 0; v < count; ++v) {
+    const auto& inter = r.interactions[static_cast<size_t>(v)];
+    for (const auto& f : write_output(inter, out, v, count)) {
+      std::cout << "wrote " << f << " (" << inter.n_frames() << " frames, "
+                << inter.n_frames() / inter.fps << " s)\n";
+    }
+  }
+  std::cout << "in " << seconds << " s\n";
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+void add_generate_command(CLI::App& app) {
+  auto o = std::make_shared<GenerateOptions>();
+  auto model = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto* cmd = app.add_subcommand("generate", "a two-person interaction from a sentence");
+  cmd->add_option("--text", o->text, "what the two people do")->required();
+  auto* seconds = cmd->add_option("--seconds", o->seconds, "duration (default: estimated from the text)");
+  cmd->add_option("--frames", o->frames, "duration in frames at 30 fps")->excludes(seconds);
+  cmd->add_option("--seed", o->seed, "the same seed gives the same interaction")->capture_default_str();
+  cmd->add_option("--variations", o->variations, "how many interactions [1, 64]")->capture_default_str();
+  cmd->add_option("--model", *model, "a model folder (default: the bundled model)");
+  cmd->add_option("--out", *out, "FILE.json, FILE.bvh (one per person) or FILE.npy")->required();
+  add_sampling_options(*cmd, o->sampling);
+  cmd->callback([o, model, out] {
+    run_guarded("generate", [&] {
+      check_out(*out);
+      const auto t0 = std::chrono::steady_clock::now();
+      auto pipeline = Pipeline::load(*model);
+      report(pipeline.generate(*o), *out, seconds_since(t0));
+    });
+  });
+}
+
+void add_edit_command(CLI::App& app) {
+  auto o = std::make_shared<EditOptions>();
+  auto model = std::make_shared<std::string>();
+  auto in = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto persons = std::make_shared<std::string>("both");
+  auto* cmd = app.add_subcommand("edit", "regenerate a time region of an interaction");
+  cmd->add_option("--in", *in, "the interaction (.json, as hitmm generate writes it)")->required();
+  cmd->add_option("--text", o->text, "what should happen in the region")->required();
+  cmd->add_option("--from", o->start, "first frame of the region")->required();
+  cmd->add_option("--to", o->end, "one past the last frame of the region")->required();
+  cmd->add_option("--persons", *persons, "both, first or second (the other is kept)")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "the same seed gives the same edit")->capture_default_str();
+  cmd->add_option("--model", *model, "a model folder (default: the bundled model)");
+  cmd->add_option("--out", *out, "FILE.json, FILE.bvh or FILE.npy")->required();
+  add_sampling_options(*cmd, o->sampling);
+  cmd->callback([o, model, in, out, persons] {
+    run_guarded("edit", [&] {
+      check_out(*out);
+      o->persons = parse_edit_persons(*persons);
+      const auto t0 = std::chrono::steady_clock::now();
+      auto source = load_interaction_json(*in);
+      auto pipeline = Pipeline::load(*model);
+      report(pipeline.edit(source, *o), *out, seconds_since(t0));
+    });
+  });
+}
+
+}  // namespace hitmm::cli

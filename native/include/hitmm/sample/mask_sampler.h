@@ -1,0 +1,43 @@
+// Iterative masked decoding of the interleaved base layer with the TMT (MaskGIT / MoMask style).
+//
+// Every editable position starts as [MASK]. Iteration i of I (t_i = i / (I - 1), or 0 when I = 1):
+//   n_i = max(1, round(cos(pi / 2 * t_i) * m_b))  of the m_b editable positions of sample b are
+//   masked: those with the lowest confidence so far (never-predicted ones first); one TMT forward
+//   over the doubled batch gives CFG logits uncond + guidance * (cond - uncond); codes are drawn
+//   (token_sampling.h) for the masked positions, and their confidence is kept for the next
+//   remasking. Positions that were not masked at iteration i stay fixed from then on, so after the
+//   last iteration every editable position holds a code. Fixed (non-editable) positions keep the
+//   known code throughout and condition every prediction: that is temporal editing.
+#pragma once
+#include <ATen/core/Generator.h>
+#include <ATen/core/Tensor.h>
+
+#include <cstdint>
+#include <functional>
+
+#include "hitmm/model/tmt.h"
+
+namespace hitmm {
+
+struct SamplingOptions {
+  int64_t iterations = 12;     // TMT iterations I, [1, 100]
+  double cfg_tmt = 2.0;        // base-layer guidance scale, [0, 50]
+  double cfg_trt = 4.0;        // residual-layer guidance scale, [0, 50]
+  double temperature = 1.0;    // [0, 10]; 0 = argmax
+  int64_t top_k = 0;           // [0, n_codes]; 0 = all codes
+  void validate() const;       // InvalidArgument naming the field and its range
+};
+
+// Called after each iteration with (iterations done, iterations); returning false cancels
+// (the sampler throws Cancelled).
+using IterationCallback = std::function<bool(int64_t, int64_t)>;
+
+// cond [B, Dt]; lengths [B] int64 per-person token lengths n_b; known [B, 2n] int64 codes (read
+// where not editable); editable [B, 2n] bool (only real positions count) -> [B, 2n] int64 codes
+// at real positions, [PAD] after them. Inference mode and tmt->eval() are the caller's.
+at::Tensor sample_base_layer(Tmt& tmt, const at::Tensor& cond, const at::Tensor& lengths,
+                             const at::Tensor& known, const at::Tensor& editable,
+                             const SamplingOptions& options, const at::Generator& generator,
+                             const IterationCallback& on_iteration = {});
+
+}  // namespace hitmm

@@ -1,0 +1,56 @@
+// `hitmm train tmt|trt|length`: the generator's stages, on token dumps of a trained tokenizer.
+//
+// All stages read and write one model folder (model_dir.h):
+//   tmt     needs tokenizer.ckpt; trains the built-in text encoder (vocabulary from the training
+//           captions) jointly with the TMT: writes text_encoder.pt and tmt.ckpt.
+//   trt     needs tokenizer.ckpt and text_encoder.pt (frozen); writes trt.ckpt.
+//   length  needs tokenizer.ckpt and text_encoder.pt (frozen); trains the length estimator and the
+//           placement estimator together: writes length.ckpt and placement.ckpt.
+// Each keeps <stage>.state (weights, optimizer, step, generator; atomic) for exact resume: a run
+// stopped and resumed ends with the same weights as an uninterrupted one. When every stage file
+// is present, manifest.json is (re)written, so the folder is a loadable model.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hitmm {
+
+enum class GeneratorStage { tmt, trt, length };
+GeneratorStage parse_generator_stage(const std::string& name);  // "tmt" | "trt" | "length"
+std::string stage_name(GeneratorStage stage);
+
+struct GeneratorTrainOptions {
+  GeneratorStage stage = GeneratorStage::tmt;
+  std::string config = "default";   // tmt / trt: paper, default or a config JSON file
+  std::vector<std::string> data;    // InterHuman-format folders (train splits merged)
+  std::string model_dir;            // the model folder (input tokenizer, output stages)
+  int64_t steps = 10000;
+  int64_t batch_size = 64;
+  double lr = 2e-4;
+  int64_t warmup = 500;
+  double weight_decay = 0.01;
+  uint64_t seed = 1;
+  int64_t checkpoint_every = 500;
+  int64_t stop_after = -1;
+  double max_minutes = -1;
+  bool resume = false;
+  bool quiet = false;
+  int64_t max_frames = 301;         // clips are cut to their first max_frames frames
+  int64_t crop_tokens = 40;         // tmt / trt: random windows of at most this many tokens per person
+  std::string recipe_note;          // free text kept in the manifest's recipe
+
+  void validate() const;            // InvalidArgument naming the option
+};
+
+struct GeneratorTrainResult {
+  int64_t steps_done = 0;
+  bool finished = false;
+  double seconds = 0.0;
+  double sequences_per_second = 0.0;
+  double last_loss = 0.0;           // mean of the last 50 steps
+};
+
+GeneratorTrainResult train_generator_stage(const GeneratorTrainOptions& options);
+
+}  // namespace hitmm

@@ -1,0 +1,74 @@
+#include "hitmm/motion/root_relative.h"
+
+#include <ATen/ATen.h>
+
+#include "hitmm/motion/errors.h"
+#include "hitmm/motion/features.h"
+#include "hitmm/motion/skeleton.h"
+#include "hitmm/motion/tensor_checks.h"
+
+namespace hitmm {
+
+namespace {
+
+void check_features(const at::Tensor& features, const char* name) {
+  if (!features.defined() || features.dim() < 2 || features.size(-1) != n_feature_dims ||
+      features.size(-2) < 1) {
+    throw InvalidArgument(std::string(name) + " must be [..., T, 262] with T >= 1, got " +
+                          shape_string(features));
+  }
+}
+
+// [..., T, 262] -> the X/Z of every joint position [..., T, 22, 2] (a copy).
+at::Tensor joint_xz(const at::Tensor& features) {
+  auto sizes = features.sizes().vec();
+  sizes.back() = n_joints;
+  sizes.push_back(3);
+  auto p = features.narrow(-1, feature_block::positions, 3 * n_joints).reshape(sizes);
+  return at::stack({p.select(-1, 0), p.select(-1, 2)}, -1);
+}
+
+// Adds offset [..., T, 2] to the X/Z of every joint position of features [..., T, 262].
+at::Tensor shift_xz(const at::Tensor& features, const at::Tensor& offset) {
+  auto out = features.clone();
+  auto sizes = features.sizes().vec();
+  sizes.back() = n_joints;
+  sizes.push_back(3);
+  auto p = out.narrow(-1, feature_block::positions, 3 * n_joints).view(sizes);  // [..., T, 22, 3]
+  p.select(-1, 0).add_(offset.select(-1, 0).unsqueeze(-1));
+  p.select(-1, 2).add_(offset.select(-1, 1).unsqueeze(-1));
+  return out;
+}
+
+}  // namespace
+
+at::Tensor to_root_relative(const at::Tensor& features) {
+  check_features(features, "features");
+  auto root = joint_xz(features).select(-2, pelvis);  // [..., T, 2]
+  return shift_xz(features.contiguous(), -root);
+}
+
+at::Tensor root_start(const at::Tensor& features) {
+  check_features(features, "features");
+  return joint_xz(features).select(-3, 0).select(-2, pelvis).contiguous();  // [..., 2]
+}
+
+at::Tensor from_root_relative(const at::Tensor& local, const at::Tensor& start) {
+  check_features(local, "root-relative features");
+  auto batch = local.sizes().vec();
+  batch.resize(batch.size() - 2);
+  batch.push_back(2);
+  expect_shape(start, batch, "start");
+  auto v = local.narrow(-1, feature_block::velocities + 3 * pelvis, 3);  // [..., T, 3]
+  auto step = at::stack({v.select(-1, 0), v.select(-1, 2)}, -1);                 // [..., T, 2]
+  // pelvis[t] = start + sum of the steps before t: an exclusive cumulative sum.
+  auto before = at::cumsum(step, -2) - step;
+  auto trajectory = before + start.to(local.dtype()).unsqueeze(-2);  // [..., T, 2]
+  return shift_xz(local.contiguous(), trajectory);
+}
+
+at::Tensor to_space(const at::Tensor& features, FeatureSpace space) {
+  return space == FeatureSpace::root_relative ? to_root_relative(features) : features;
+}
+
+}  // namespace hitmm

@@ -1,0 +1,47 @@
+#include "hitmm/sample/edit_blend.h"
+
+#include <ATen/ATen.h>
+
+#include <algorithm>
+
+#include "hitmm/motion/errors.h"
+#include "hitmm/motion/skeleton.h"
+#include "hitmm/motion/tensor_checks.h"
+
+namespace hitmm {
+
+at::Tensor blend_region(const at::Tensor& source, const at::Tensor& regenerated, int64_t start,
+                        int64_t end, int64_t crossfade) {
+  expect_shape(source, {-1, n_joints, 3}, "source");
+  expect_shape(regenerated, source.sizes().vec(), "regenerated");
+  const int64_t T = source.size(0);
+  if (start < 0 || end > T || start >= end || crossfade < 0) {
+    throw InvalidArgument("blend_region: need 0 <= start < end <= T and crossfade >= 0");
+  }
+  const bool left = start > 0, right = end < T;
+  auto xz = [](const at::Tensor& frame) {  // [22, 3] -> pelvis offset [3] with y = 0
+    auto v = frame[pelvis].clone();
+    v[1] = 0;
+    return v;
+  };
+  auto d_left = xz(source[start]) - xz(regenerated[start]);
+  auto d_right = xz(source[end - 1]) - xz(regenerated[end - 1]);
+  if (!left && !right) d_left = d_right = at::zeros({3}, source.options());
+  if (!left) d_left = d_right;
+  if (!right) d_right = d_left;
+  const int64_t len = end - start;
+  auto out = source.clone();
+  for (int64_t k = 0; k < len; ++k) {
+    const double u = len > 1 ? static_cast<double>(k) / static_cast<double>(len - 1) : 0.0;
+    auto moved = regenerated[start + k] + (d_left * (1.0 - u) + d_right * u);  // [22, 3]
+    double keep = 0.0;  // weight of the source
+    if (left && k < crossfade) keep = std::max(keep, 1.0 - static_cast<double>(k + 1) / (crossfade + 1));
+    if (right && len - 1 - k < crossfade) {
+      keep = std::max(keep, 1.0 - static_cast<double>(len - k) / (crossfade + 1));
+    }
+    out[start + k].copy_(source[start + k] * keep + moved * (1.0 - keep));
+  }
+  return out;
+}
+
+}  // namespace hitmm

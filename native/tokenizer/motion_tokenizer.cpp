@@ -1,0 +1,28 @@
+#include "hitmm/tokenizer/motion_tokenizer.h"
+
+#include "hitmm/motion/features.h"
+#include "hitmm/motion/root_relative.h"
+#include "hitmm/motion/tensor_checks.h"
+
+namespace hitmm {
+
+TokenizedMotion tokenize_motion(RvqVae& model, const Normalizer& normalizer,
+                                const torch::Tensor& features, const torch::Tensor& lengths) {
+  torch::NoGradGuard no_grad;
+  expect_shape(features, {-1, -1, n_feature_dims}, "features");
+  expect_finite(features, "features");
+  auto absolute = features.to(torch::kFloat);
+  TokenizedMotion out;
+  out.starts = root_start(absolute);                                               // [B, 2]
+  out.tokens = model->encode(normalizer.normalize(to_root_relative(absolute)), lengths);  // [B, n, Q]
+  return out;
+}
+
+torch::Tensor detokenize_motion(RvqVae& model, const Normalizer& normalizer,
+                                const torch::Tensor& tokens, const torch::Tensor& starts) {
+  torch::NoGradGuard no_grad;
+  auto local = normalizer.denormalize(model->decode(tokens));  // [B, 4n, 262]
+  return from_root_relative(local, starts.to(torch::kFloat));  // [B, 4n, 262]
+}
+
+}  // namespace hitmm

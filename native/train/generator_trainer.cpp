@@ -1,0 +1,320 @@
+#include "hitmm/train/generator_trainer.h"
+
+#include <deque>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <numeric>
+
+#include <nlohmann/json.hpp>
+#include <torch/torch.h>
+
+#include "hitmm/model/cfg.h"
+#include "hitmm/model/crossover.h"
+#include "hitmm/model/masking.h"
+#include "hitmm/model/stage_files.h"
+#include "hitmm/motion/atomic_file.h"
+#include "hitmm/motion/errors.h"
+#include "hitmm/motion/runtime.h"
+#include "hitmm/sample/model_dir.h"
+#include "hitmm/text/builtin_text_encoder.h"
+#include "hitmm/tokenizer/quantizer.h"
+#include "hitmm/tokenizer/tokenizer_checkpoint.h"
+#include "hitmm/train/lr_schedule.h"
+#include "hitmm/train/progress.h"
+#include "hitmm/train/token_dataset.h"
+#include "hitmm/train/train_data.h"
+#include "hitmm/train/training_state.h"
+
+namespace hitmm {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+namespace {
+
+using Losses = std::vector<std::pair<std::string, torch::Tensor>>;  // first = the total
+
+// What differs between stages: the modules trained, the loss of a batch, the files written.
+struct Stage {
+  std::shared_ptr<torch::nn::Module> modules = std::make_shared<torch::nn::Module>();
+  std::function<Losses(const MotionTokenBatch&, at::Generator&)> loss;
+  std::function<void(const std::string& metadata)> save;
+  std::function<void(uint64_t)> reseed_dropout;
+  std::string config_json;
+};
+
+std::string in_dir(const std::string& dir, const std::string& file) { return (fs::path(dir) / file).string(); }
+
+template <typename Config>
+Config resolve(const std::string& config) {
+  if (config == "paper" || config == "default") return Config::named(config);
+  return Config::from_json(read_file(config), config);
+}
+
+// Sentence vectors of a frozen text encoder, computed once per distinct caption.
+class CondCache {
+ public:
+  CondCache(BuiltinTextEncoder& text, const std::vector<std::string>& captions) {
+    torch::NoGradGuard no_grad;
+    text.network()->eval();
+    std::vector<std::string> distinct;
+    for (const auto& c : captions) {
+      if (index_.emplace(c, static_cast<int64_t>(distinct.size())).second) distinct.push_back(c);
+    }
+    std::vector<torch::Tensor> parts;
+    for (size_t i = 0; i < distinct.size(); i += 256) {
+      std::vector<std::string> chunk(distinct.begin() + static_cast<long>(i),
+                                     distinct.begin() + static_cast<long>(std::min(distinct.size(), i + 256)));
+      parts.push_back(text.encode(chunk));
+    }
+    table_ = torch::cat(parts);  // [distinct, Dt]
+  }
+  torch::Tensor operator()(const std::vector<std::string>& captions) const {
+    std::vector<int64_t> rows;
+    for (const auto& c : captions) rows.push_back(index_.at(c));
+    return table_.index_select(0, torch::tensor(rows, torch::kLong));
+  }
+
+ private:
+  std::map<std::string, int64_t> index_;
+  torch::Tensor table_;
+};
+
+int64_t max_interleaved(const GeneratorTrainOptions& o, int64_t downsampling) {
+  return 2 * ((o.max_frames - 1 + downsampling - 1) / downsampling);
+}
+
+Stage tmt_stage(const GeneratorTrainOptions& o, const TokenDataset& data, int64_t n_codes, int64_t ds) {
+  Stage s;
+  auto vocabulary = Vocabulary::build(data.all_captions());
+  TextEncoderConfig text_config;
+  text_config.vocab_size = vocabulary.size();
+  auto text = std::make_shared<BuiltinTextEncoder>(vocabulary, text_config, o.seed);
+  auto config = resolve<TmtConfig>(o.config);
+  config.n_codes = n_codes;
+  config.cond_dim = text->dim();
+  config.max_tokens = max_interleaved(o, ds);
+  config.validate();
+  Tmt tmt(config);
+  s.modules->register_module("text", text->network().ptr());
+  s.modules->register_module("tmt", tmt.ptr());
+  s.config_json = Json{{"tmt", Json::parse(config.to_json())}, {"text", Json::parse(text_config.to_json())}}.dump();
+  s.reseed_dropout = [tmt](uint64_t seed) mutable { tmt->set_dropout_seed(seed); };
+  s.loss = [text, tmt, config](const MotionTokenBatch& b, at::Generator& gen) mutable {
+    auto base = b.tokens.select(2, 0);  // [B, 2n]
+    auto masked = mask_for_training(base, b.lengths, config.n_codes, gen);
+    auto drop = sample_cond_drop(base.size(0), config.cond_drop_prob, gen);
+    auto cond = text->encode(b.captions);  // [B, Dt], trained with the TMT
+    auto logits = tmt(masked.input, b.lengths, cond, drop, b.swap);  // [B, 2n, n_codes]
+    auto loss = masked_cross_entropy(logits, base, masked.selected);
+    torch::NoGradGuard no_grad;
+    auto right = logits.argmax(-1).eq(base) & masked.selected;
+    auto accuracy = right.sum().to(torch::kFloat) / masked.selected.sum().clamp_min(1).to(torch::kFloat);
+    return Losses{{"ce", loss}, {"accuracy", accuracy}};
+  };
+  s.save = [text, tmt, dir = o.model_dir](const std::string& metadata) {
+    text->save(in_dir(dir, "text_encoder.pt"));
+    save_tmt(in_dir(dir, "tmt.ckpt"), tmt, metadata);
+  };
+  return s;
+}
+
+Stage trt_stage(const GeneratorTrainOptions& o, const std::shared_ptr<CondCache>& conds, int64_t dt,
+                int64_t n_codes, int64_t n_layers, int64_t ds) {
+  Stage s;
+  auto config = resolve<TrtConfig>(o.config);
+  config.n_codes = n_codes;
+  config.n_quantizers = n_layers;
+  config.cond_dim = dt;
+  config.max_tokens = max_interleaved(o, ds);
+  config.validate();
+  Trt trt(config);
+  s.modules->register_module("trt", trt.ptr());
+  s.config_json = config.to_json();
+  s.reseed_dropout = [trt](uint64_t seed) mutable { trt->set_dropout_seed(seed); };
+  s.loss = [conds, trt, config](const MotionTokenBatch& b, at::Generator& gen) mutable {
+    const int64_t B = b.tokens.size(0);
+    auto layer = trt->sample_layers(B, gen);
+    auto drop = sample_cond_drop(B, config.cond_drop_prob, gen);
+    auto logits = trt(b.tokens, layer, b.lengths, (*conds)(b.captions), drop, b.swap);
+    auto targets = residual_targets(b.tokens, layer, b.lengths);  // [B, 2n]
+    auto real = interleaved_real_mask(b.lengths, b.tokens.size(1));
+    auto loss = masked_cross_entropy(logits, targets, real);
+    torch::NoGradGuard no_grad;
+    auto right = logits.argmax(-1).eq(targets) & real;
+    auto accuracy = right.sum().to(torch::kFloat) / real.sum().clamp_min(1).to(torch::kFloat);
+    return Losses{{"ce", loss}, {"accuracy", accuracy}};
+  };
+  s.save = [trt, dir = o.model_dir](const std::string& metadata) { save_trt(in_dir(dir, "trt.ckpt"), trt, metadata); };
+  return s;
+}
+
+Stage length_stage(const GeneratorTrainOptions& o, const std::shared_ptr<CondCache>& conds, int64_t dt, int64_t ds) {
+  Stage s;
+  LengthEstimatorConfig lc;
+  lc.cond_dim = dt;
+  lc.max_tokens = max_interleaved(o, ds) / 2;
+  lc.validate();
+  PlacementConfig pc;
+  pc.cond_dim = dt;
+  LengthEstimator length(lc);
+  PlacementEstimator placement(pc);
+  s.modules->register_module("length", length.ptr());
+  s.modules->register_module("placement", placement.ptr());
+  s.config_json = Json{{"length", Json::parse(lc.to_json())}, {"placement", Json::parse(pc.to_json())}}.dump();
+  s.reseed_dropout = [length, placement](uint64_t seed) mutable {
+    length->set_dropout_seed(seed);
+    placement->set_dropout_seed(seed + 1);
+  };
+  s.loss = [conds, length, placement](const MotionTokenBatch& b, at::Generator&) mutable {
+    auto cond = (*conds)(b.captions);
+    auto length_loss = length->loss(cond, b.lengths);
+    auto placement_loss = placement->loss(cond, b.first, b.offset);
+    return Losses{{"total", length_loss + placement_loss}, {"length_ce", length_loss},
+                  {"placement_m", placement_loss}};
+  };
+  s.save = [length, placement, dir = o.model_dir](const std::string& metadata) {
+    save_length_estimator(in_dir(dir, "length.ckpt"), length, metadata);
+    save_placement_estimator(in_dir(dir, "placement.ckpt"), placement, metadata);
+  };
+  return s;
+}
+
+Json run_identity(const GeneratorTrainOptions& o) {
+  return {{"stage", stage_name(o.stage)}, {"config", o.config}, {"data", o.data},
+          {"steps", o.steps}, {"batch_size", o.batch_size}, {"lr", o.lr}, {"warmup", o.warmup},
+          {"weight_decay", o.weight_decay}, {"seed", o.seed}, {"max_frames", o.max_frames},
+          {"crop_tokens", o.crop_tokens}};
+}
+
+uint64_t step_seed(uint64_t seed, int64_t step) {
+  return seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(step) * 0xBF58476D1CE4E5B9ull + 1;
+}
+
+// Adds this stage's run to recipe.json and writes the manifest when every stage file exists.
+void update_manifest(const GeneratorTrainOptions& o, const Json& run) {
+  const std::string recipe_path = in_dir(o.model_dir, "recipe.json");
+  Json recipe = fs::exists(recipe_path) ? Json::parse(read_file(recipe_path)) : Json::object();
+  recipe[stage_name(o.stage)] = run;
+  if (!o.recipe_note.empty()) recipe["note"] = o.recipe_note;
+  write_file_atomic(recipe_path, recipe.dump(2) + "\n");
+  for (const char* f : {"tokenizer.ckpt", "text_encoder.pt", "tmt.ckpt", "trt.ckpt", "length.ckpt", "placement.ckpt"}) {
+    if (!fs::exists(in_dir(o.model_dir, f))) return;
+  }
+  write_manifest(o.model_dir, "builtin", recipe.dump());
+}
+
+}  // namespace
+
+GeneratorStage parse_generator_stage(const std::string& name) {
+  if (name == "tmt") return GeneratorStage::tmt;
+  if (name == "trt") return GeneratorStage::trt;
+  if (name == "length") return GeneratorStage::length;
+  throw InvalidArgument("stage \"" + name + "\": allowed are tmt, trt, length");
+}
+
+std::string stage_name(GeneratorStage stage) {
+  switch (stage) {
+    case GeneratorStage::tmt: return "tmt";
+    case GeneratorStage::trt: return "trt";
+    case GeneratorStage::length: return "length";
+  }
+  return "?";
+}
+
+void GeneratorTrainOptions::validate() const {
+  if (data.empty()) throw InvalidArgument("--data: give at least one InterHuman-format folder");
+  if (model_dir.empty()) throw InvalidArgument("--model: the model folder (holding tokenizer.ckpt) is required");
+  if (steps < 1) throw InvalidArgument("--steps must be >= 1");
+  if (batch_size < 1 || batch_size > 4096) throw InvalidArgument("--batch must be in [1, 4096]");
+  if (checkpoint_every < 1) throw InvalidArgument("--checkpoint-every must be >= 1");
+  if (max_frames < 9 || max_frames > 2001) throw InvalidArgument("--max-frames must be in [9, 2001]");
+  if (crop_tokens < 0) throw InvalidArgument("--crop-tokens must be >= 0 (0 = whole clips)");
+  LrSchedule{lr, warmup, steps}.validate();
+}
+
+GeneratorTrainResult train_generator_stage(const GeneratorTrainOptions& o) {
+  o.validate();
+  init_runtime();
+  const std::string tokenizer_path = in_dir(o.model_dir, "tokenizer.ckpt");
+  auto tokenizer = load_tokenizer(tokenizer_path);
+  const int64_t ds = tokenizer.model->downsampling();
+  InterHumanDataset train = load_training_data(o.data, "train");
+  const TokenDataset tokens = TokenDataset::encode(train, tokenizer.model, tokenizer.normalizer, o.max_frames);
+
+  torch::manual_seed(o.seed);
+  Stage stage;
+  if (o.stage == GeneratorStage::tmt) {
+    stage = tmt_stage(o, tokens, tokenizer.model->n_codes(), ds);
+  } else {
+    auto text = BuiltinTextEncoder::load(in_dir(o.model_dir, "text_encoder.pt"));
+    auto conds = std::make_shared<CondCache>(text, tokens.all_captions());
+    if (o.stage == GeneratorStage::trt) {
+      stage = trt_stage(o, conds, text.dim(), tokenizer.model->n_codes(), tokenizer.model->n_layers(), ds);
+    } else {
+      stage = length_stage(o, conds, text.dim(), ds);
+    }
+  }
+  torch::optim::AdamW optimizer(stage.modules->parameters(),
+                                torch::optim::AdamWOptions(o.lr).betas({0.9, 0.99}).weight_decay(o.weight_decay));
+  at::Generator generator = seeded_generator(o.seed);
+  const std::string kind = "hitmm.train." + stage_name(o.stage);
+  const std::string state_path = in_dir(o.model_dir, stage_name(o.stage) + ".state");
+  const Json identity = run_identity(o);
+  int64_t step = 0;
+  if (o.resume && fs::exists(state_path)) {
+    auto info = load_training_state(state_path, kind, *stage.modules, optimizer, generator);
+    if (info.config_json != stage.config_json ||
+        Json::parse(info.metadata_json).value("run", Json()) != identity) {
+      throw InvalidArgument(state_path + ": was trained with other options or config (" + info.metadata_json +
+                            "); resume with the same ones");
+    }
+    step = info.step;
+  }
+  auto save_state = [&] {
+    TrainingStateInfo info{kind, stage.config_json, "", Json{{"run", identity}}.dump(), step};
+    save_training_state(state_path, info, *stage.modules, optimizer, generator);
+  };
+
+  const LrSchedule schedule{o.lr, o.warmup, o.steps};
+  const int64_t last = o.stop_after >= 0 ? std::min(o.stop_after, o.steps) : o.steps;
+  ProgressBar bar(stage_name(o.stage), step, o.steps, "sequences");
+  std::deque<double> recent;
+  stage.modules->train();
+  while (step < last) {
+    if (o.max_minutes > 0 && bar.elapsed_seconds() > o.max_minutes * 60) break;
+    auto batch = tokens.batch(o.batch_size, o.seed, step, o.stage == GeneratorStage::length ? 0 : o.crop_tokens);
+    torch::manual_seed(step_seed(o.seed, step));  // the text encoder's dropout
+    stage.reseed_dropout(step_seed(o.seed, step) + 7);
+    set_learning_rate(optimizer, schedule.at(step));
+    auto losses = stage.loss(batch, generator);
+    optimizer.zero_grad();
+    losses.front().second.backward();
+    torch::nn::utils::clip_grad_norm_(stage.modules->parameters(), 1.0);
+    optimizer.step();
+    ++step;
+    std::vector<std::pair<std::string, double>> values;
+    for (const auto& [name, value] : losses) values.emplace_back(name, value.item<double>());
+    recent.push_back(values.front().second);
+    if (recent.size() > 50) recent.pop_front();
+    if (!o.quiet) bar.update(step, o.batch_size, values);
+    if (step % o.checkpoint_every == 0) save_state();
+  }
+  if (!o.quiet) bar.finish();
+  save_state();
+  GeneratorTrainResult result;
+  result.steps_done = step;
+  result.finished = step >= o.steps;
+  result.seconds = bar.elapsed_seconds();
+  result.sequences_per_second = bar.items_per_second();
+  result.last_loss = recent.empty() ? 0.0 : std::accumulate(recent.begin(), recent.end(), 0.0) / recent.size();
+  stage.modules->eval();
+  Json run = {{"run", identity}, {"steps_done", step}, {"finished", result.finished},
+              {"seconds", result.seconds}, {"last_loss", result.last_loss}};
+  stage.save(run.dump());
+  update_manifest(o, run);
+  return result;
+}
+
+}  // namespace hitmm

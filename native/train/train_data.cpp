@@ -1,0 +1,28 @@
+#include "hitmm/train/train_data.h"
+
+namespace hitmm {
+
+InterHumanDataset load_training_data(const std::vector<std::string>& roots, const std::string& split) {
+  InterHumanDataset merged;
+  for (size_t i = 0; i < roots.size(); ++i) {
+    DatasetOptions o;
+    o.root = roots[i];
+    o.split = split;
+    o.skip_bad = true;
+    auto part = InterHumanDataset::load(o);
+    if (i == 0) {
+      merged = std::move(part);
+    } else {
+      merged.append(part);
+    }
+  }
+  return merged;
+}
+
+void set_learning_rate(torch::optim::AdamW& optimizer, double lr) {
+  for (auto& group : optimizer.param_groups()) {
+    static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
+  }
+}
+
+}  // namespace hitmm

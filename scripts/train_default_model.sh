@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Trains every stage of the bundled default model on this CPU, resumably, then copies the stage
+# files (not the training states) into models/default. Run it again after an interruption: each
+# stage resumes from its last checkpoint, finished stages are skipped.
+#   bash scripts/train_default_model.sh [work_dir]     (default: ./work)
+# Wall-time budgets (minutes) per stage: HITMM_MIN_TOKENIZER, HITMM_MIN_TMT, HITMM_MIN_TRT,
+# HITMM_MIN_LENGTH. The recipe (data seed, configs, steps, times) lands in the model's manifest.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+hitmm=${HITMM_BIN:-$here/build/hitmm}
+work=${1:-$here/work}
+data=$work/data
+run=$work/model
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
+
+bash "$here/scripts/prepare_data.sh" "$data"
+mkdir -p "$run"
+sets=(--data "$data/synth" --data "$data/cmu")
+note="data: hitmm synth --clips ${HITMM_SYNTH_CLIPS:-4000} --seed ${HITMM_SYNTH_SEED:-1} + CMU 20_07/21_07"
+
+if [ ! -f "$run/tokenizer.ckpt" ]; then
+  "$hitmm" train tokenizer --config default "${sets[@]}" --eval-data "$data/cmu" --out "$run/tokenizer_run" \
+    --steps 8000 --batch 128 --lr 1e-3 --warmup 300 --eval-every 1000 --eval-clips 100 \
+    --max-minutes "${HITMM_MIN_TOKENIZER:-60}" --resume
+  cp "$run/tokenizer_run/tokenizer.ckpt" "$run/tokenizer.ckpt"
+  cp "$run/tokenizer_run/tokenizer_eval.json" "$run/tokenizer_eval.json"
+fi
+stage() {  # stage name, output file, options...
+  local name=$1 out=$2
+  shift 2
+  [ -f "$run/$out" ] && return 0
+  "$hitmm" train "$name" "${sets[@]}" --model "$run" --note "$note" --resume "$@"
+}
+stage tmt tmt.ckpt --steps 6000 --batch 64 --lr 5e-4 --warmup 300 --max-minutes "${HITMM_MIN_TMT:-30}"
+stage trt trt.ckpt --steps 4000 --batch 64 --lr 5e-4 --warmup 200 --max-minutes "${HITMM_MIN_TRT:-20}"
+stage length length.ckpt --steps 1500 --batch 128 --lr 1e-3 --warmup 100 --max-minutes "${HITMM_MIN_LENGTH:-5}"
+
+mkdir -p "$here/models/default"
+for f in manifest.json tokenizer.ckpt text_encoder.pt tmt.ckpt trt.ckpt length.ckpt placement.ckpt \
+         tokenizer_eval.json recipe.json; do
+  cp "$run/$f" "$here/models/default/$f"
+done
+du -sh "$here/models/default"
+echo "default model written to $here/models/default"

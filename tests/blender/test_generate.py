@@ -1,0 +1,94 @@
+"""test_generate_*: the add-on driving the real generator (hitmm.load(), the bundled model or
+HITMM_MODEL_DIR). These need the generator API (hitmm.load, Model.generate/edit, hitmm.Cancelled)."""
+import os
+
+import bpy
+import numpy as np
+
+import addon_support as sup
+
+QUICK = dict(iterations=4)
+
+
+def real_model_scene():
+    scene = sup.clean_scene()
+    sup.use_model(None)
+    model_dir = os.environ.get("HITMM_MODEL_DIR")
+    if model_dir:
+        bpy.context.preferences.addons[sup.ADDON].preferences.model_dir = model_dir
+    bpy.ops.hitmm.create_characters(kind='SMPL')
+    s = scene.hitmm
+    s.prompt = "one person waves, the other waves back"
+    s.automatic_length, s.seconds, s.iterations, s.seed = False, 2.0, QUICK["iterations"], 3
+    return scene
+
+
+def model():
+    return sup.native_model()
+
+
+def test_generate_from_text_puts_both_characters_in_motion():
+    scene = real_model_scene()
+    assert bpy.ops.hitmm.generate() == {'FINISHED'}
+    take = scene.hitmm.takes[0]
+    assert take.n_frames == round(2.0 * model().fps), take.n_frames
+    for obj in (scene.hitmm.person1, scene.hitmm.person2):
+        action = obj.animation_data.action
+        root = [fc for fc in action.fcurves if fc.data_path.endswith(".location")]
+        assert all(len(fc.keyframe_points) == take.n_frames for fc in action.fcurves)
+        moved = max(np.ptp([k.co[1] for k in fc.keyframe_points]) for fc in action.fcurves if fc not in root)
+        assert moved > 0.05, f"{obj.name} hardly moves"
+
+
+def test_generate_same_seed_gives_the_same_take():
+    scene = real_model_scene()
+    assert bpy.ops.hitmm.generate() == {'FINISHED'}
+    assert bpy.ops.hitmm.generate() == {'FINISHED'}
+    a, b = (bpy.data.actions[t.action1] for t in scene.hitmm.takes)
+    for fa in a.fcurves:
+        fb = b.fcurves.find(fa.data_path, index=fa.array_index)
+        assert [k.co[1] for k in fa.keyframe_points] == [k.co[1] for k in fb.keyframe_points]
+
+
+def test_generate_edit_of_a_range_keeps_keys_outside_it():
+    scene = real_model_scene()
+    assert bpy.ops.hitmm.generate() == {'FINISHED'}
+    s = scene.hitmm
+    base = s.takes[0]
+    scene.use_preview_range = True
+    scene.frame_preview_start, scene.frame_preview_end = base.first_frame + 20, base.first_frame + 44
+    s.edit_prompt, s.edit_persons = "the second person jumps", 'second'
+    assert bpy.ops.hitmm.edit() == {'FINISHED'}
+    take = s.takes[s.active_take]
+    assert take.pending and take.action1 == base.action1 and take.action2 != base.action2
+    old, new = bpy.data.actions[base.action2], bpy.data.actions[take.action2]
+    for fo in old.fcurves:
+        fn = new.fcurves.find(fo.data_path, index=fo.array_index)
+        for ko, kn in zip(fo.keyframe_points, fn.keyframe_points):
+            if not 20 <= ko.co[0] - base.first_frame < 45:
+                assert ko.co[1] == kn.co[1], f"{fo.data_path} changed outside the range at {ko.co[0]}"
+
+
+def test_generate_cancel_through_the_progress_callback():
+    import hitmm
+    real_model_scene()
+    calls = []
+
+    def stop(fraction, stage):
+        calls.append((fraction, stage))
+        return False
+    try:
+        model().generate("two people hug", seconds=2.0, progress=stop, **QUICK)
+    except hitmm.Cancelled:
+        pass
+    else:
+        raise AssertionError("returning False from progress did not cancel")
+    assert calls and issubclass(hitmm.Cancelled, RuntimeError)
+
+
+def test_generate_bad_length_is_reported_and_changes_nothing():
+    scene = real_model_scene()
+    scene.hitmm.seconds = min(20.0, (model().max_frames + model().fps) / model().fps)
+    before = sup.counts()
+    sup.expect_error(bpy.ops.hitmm.generate, "HiTMM")
+    assert sup.counts() == before

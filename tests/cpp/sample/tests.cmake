@@ -1,0 +1,8 @@
+# Tests of the sample layer (samplers, editing, the model folder, the Pipeline).
+add_executable(hitmm_sample_tests
+  cpp/sample/test_samplers.cpp
+  cpp/sample/test_pipeline.cpp
+)
+target_link_libraries(hitmm_sample_tests PRIVATE hitmm_sample GTest::gtest_main)
+target_precompile_headers(hitmm_sample_tests PRIVATE <torch/torch.h> <gtest/gtest.h>)
+gtest_discover_tests(hitmm_sample_tests DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "HITMM_NUM_THREADS=2")

@@ -1,0 +1,44 @@
+// The root-relative feature form: exact round trip, translation invariance, shapes.
+#include <gtest/gtest.h>
+
+#include "hitmm/motion/errors.h"
+#include "hitmm/motion/features.h"
+#include "hitmm/motion/root_relative.h"
+#include "test_support.h"
+
+namespace hitmm {
+namespace {
+
+at::Tensor walking_features(uint64_t seed, double start_x) {
+  auto positions = test::smooth_motion(50, seed, 1.0, 0.7, start_x);  // walks ~1 m
+  return encode_features(positions, rotations_from_positions(positions, default_offsets()));
+}
+
+TEST(RootRelative, RoundTripRestoresAbsolutePositions) {
+  auto f = at::stack({walking_features(3, 0.4), walking_features(4, -1.3)});  // [2, 49, 262]
+  auto local = to_root_relative(f);
+  auto back = from_root_relative(local, root_start(f));
+  EXPECT_LT((back - f).abs().max().item<double>(), 1e-4);
+  // The pelvis X/Z channels are zero and heights are untouched.
+  EXPECT_EQ(local.select(-1, 0).abs().max().item<double>(), 0.0);
+  EXPECT_EQ(local.select(-1, 2).abs().max().item<double>(), 0.0);
+  EXPECT_TRUE(local.narrow(-1, 1, 1).equal(f.narrow(-1, 1, 1)));
+}
+
+TEST(RootRelative, TheFormDoesNotDependOnWhereTheBodyIs) {
+  auto a = walking_features(5, 0.0);
+  auto b = walking_features(5, 2.5);  // the same motion 2.5 m to the side
+  EXPECT_GT((a - b).abs().max().item<double>(), 2.0);
+  EXPECT_LT((to_root_relative(a) - to_root_relative(b)).abs().max().item<double>(), 1e-4);
+  EXPECT_NEAR(root_start(b)[0].item<double>() - root_start(a)[0].item<double>(), 2.5, 1e-4);
+}
+
+TEST(RootRelative, BadShapesAreRefused) {
+  EXPECT_THROW(to_root_relative(at::zeros({5, 261})), InvalidArgument);
+  EXPECT_THROW(root_start(at::zeros({262})), InvalidArgument);
+  EXPECT_THROW(from_root_relative(at::zeros({2, 5, 262}), at::zeros({3, 2})), InvalidArgument);
+  EXPECT_EQ(to_space(walking_features(1, 0.0), FeatureSpace::absolute).size(1), n_feature_dims);
+}
+
+}  // namespace
+}  // namespace hitmm
