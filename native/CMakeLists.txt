@@ -63,6 +63,7 @@ add_library(hitmm_sample STATIC
   sample/edit_blend.cpp
   sample/model_dir.cpp
   sample/pipeline.cpp
+  sample/random_model.cpp
 )
 target_link_libraries(hitmm_sample PUBLIC hitmm_model hitmm_motion PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(hitmm_sample PRIVATE
@@ -84,6 +85,13 @@ add_library(hitmm_train STATIC
 target_link_libraries(hitmm_train PUBLIC hitmm_data hitmm_sample PRIVATE nlohmann_json::nlohmann_json)
 target_precompile_headers(hitmm_train PRIVATE <torch/torch.h>)
 
+# eval: benchmarks of generation (the evaluator and metrics are to come).
+add_library(hitmm_eval STATIC
+  eval/generation_benchmark.cpp
+)
+target_link_libraries(hitmm_eval PUBLIC hitmm_data hitmm_sample PRIVATE nlohmann_json::nlohmann_json)
+target_precompile_headers(hitmm_eval PRIVATE <torch/torch.h>)
+
 # The hitmm command.
 add_executable(hitmm
   cli/main.cpp
@@ -94,5 +102,5 @@ add_executable(hitmm
   cli/bench_command.cpp
   cli/generate_command.cpp
 )
-target_link_libraries(hitmm PRIVATE hitmm_data hitmm_sample hitmm_train CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(hitmm PRIVATE hitmm_data hitmm_sample hitmm_train hitmm_eval CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(hitmm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -8,8 +8,10 @@ a hitmm interaction file (what scripts/generate.sh and scripts/edit.sh run in Bl
 
 With --base, FILE.json is an edit of BASE.json (hitmm edit --from F --to F): the .blend holds
 BASE as the first take and the edit as a pending take made from it, as the add-on's Edit Range
-does (Accept or Revert in the HiTMM panel), and the preview shows the edit.
-PYTHONPATH must hold the built hitmm package (build/python)."""
+does (Accept or Revert in the HiTMM panel), and the preview shows the edited frames [F, T)
+before (top row) and after (bottom row).
+The scene starts at frame 0, so its frames are the interaction's frames, as --from/--to and
+hitmm edit count them. PYTHONPATH must hold the built hitmm package (build/python)."""
 import argparse
 import importlib
 import os
@@ -53,16 +55,22 @@ def main():
     preview = importlib.import_module("hitmm_addon.preview")
 
     scene = bpy.context.scene
-    scene.frame_start = 1
+    scene.frame_start = 0   # Blender's frames are the interaction's (as hitmm edit --from/--to count)
     preview.make_characters(args.characters)
     inter = native.hitmm.load_json(args.interaction)
     if args.base:
-        base = scene_takes.add_generated(scene, native.hitmm.load_json(args.base))
-        take = scene_takes.add_edit(scene, base, inter, PERSONS[args.persons], args.start, args.end)
+        base_name = scene_takes.add_generated(scene, native.hitmm.load_json(args.base)).name
+        base = scene_takes.find_take(scene, base_name)[1]
+        edit_name = scene_takes.add_edit(scene, base, inter, PERSONS[args.persons], args.start, args.end).name
+        base, take = scene_takes.find_take(scene, base_name)[1], scene_takes.find_take(scene, edit_name)[1]
+        preview.stage(scene, takes=[base])
+        first = take.first_frame
+        size = preview.before_after(scene, base, take, first + args.start, first + max(args.start, args.end - 1),
+                                    os.path.abspath(args.preview), n=args.frames)
     else:
         take = scene_takes.add_generated(scene, inter)
-    preview.stage(scene)
-    size = preview.filmstrip(scene, os.path.abspath(args.preview), n=args.frames)
+        preview.stage(scene)
+        size = preview.filmstrip(scene, os.path.abspath(args.preview), n=args.frames)
     bpy.ops.wm.save_as_mainfile(filepath=os.path.abspath(args.blend))
     print(f"blender_scene: take '{take.name}', {take.n_frames} frames -> {args.blend}, "
           f"{args.preview} ({size[0]}x{size[1]})")

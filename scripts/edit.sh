@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # Regenerates frames [FROM, TO) of out_dir/interaction.json (written by scripts/generate.sh)
-# from a new sentence, the persons not chosen kept as they were:
+# from a new sentence, the persons not chosen kept as they were (frames count from 0 at 30 fps,
+# as in the .blend's timeline and the previews):
 #   bash scripts/edit.sh "the second person jumps" 30 90 [both|first|second] [out_dir]
 # Writes into out_dir (default ./out): edited.json, edited_person{1,2}.bvh (hitmm edit),
 # edited.blend (the original as the first take, the edit as a pending take made from it: Accept
-# or Revert in the add-on's panel) and edited_preview.png (6 frames of the edit side by side).
+# or Revert in the add-on's panel) and edited_preview.png (6 frames of [FROM, TO): before above,
+# after below).
 # Environment: HITMM_SEED (default 0), HITMM_MODEL_DIR (default models/default),
 # HITMM_BUILD_DIR (default build), HITMM_SKIP_SETUP=1 skips scripts/setup.sh.
 set -euo pipefail
+# shellcheck source=scripts/lib.sh
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 [ $# -ge 3 ] || fail 'usage: bash scripts/edit.sh "<sentence>" FROM TO [both|first|second] [out_dir]'
 text=$1 from=$2 to=$3 persons=${4:-both} out=${5:-$here/out}
@@ -27,5 +30,5 @@ cat <<MSG
   $out/edited_person1.bvh   person 1 (BVH)
   $out/edited_person2.bvh   person 2 (BVH)
   $out/edited.blend         Blender scene: the original take and the edit as a pending take
-  $out/edited_preview.png   filmstrip: 6 frames across the edited interaction
+  $out/edited_preview.png   6 frames of [$from, $to): before (top), after (bottom)
 MSG

@@ -1,6 +1,8 @@
 # Shared by scripts/generate.sh and scripts/edit.sh (sourced, not run).
+# shellcheck shell=bash
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${HITMM_BUILD_DIR:-$here/build}
+# shellcheck disable=SC2034  # used by the scripts that source this
 hitmm="$build_dir/hitmm"
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}   # 1 s instead of 9 s for hitmm on a busy CPU
 

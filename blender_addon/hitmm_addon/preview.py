@@ -9,7 +9,7 @@ import bpy
 import numpy as np
 from mathutils import Vector
 
-from . import characters, rig_data
+from . import characters, rig_data, scene_takes
 
 COLOURS = ((0.85, 0.35, 0.25, 1.0), (0.25, 0.45, 0.85, 1.0))
 FLOOR_COLOUR = (0.78, 0.78, 0.76, 1.0)
@@ -126,12 +126,20 @@ def frame_camera(scene, cam, points, direction, margin=1.12):
     cam.rotation_euler = Vector(look).to_track_quat('-Z', 'Y').to_euler()
 
 
-def stage(scene, resolution=(960, 720), samples=40):
+def stage(scene, resolution=(960, 720), samples=40, takes=()):
     """Floor, world colour, character colours, Workbench settings and a camera framing both
-    characters over every frame of the scene's range; returns the camera."""
+    characters over every frame of the scene's range, as shown now and in each of `takes` (the
+    shown actions are put back); returns the camera."""
     s = scene.hitmm
     frames = sample_frames(scene, samples)
-    points = bone_points(scene, frames)
+    shown = [obj.animation_data.action for obj in (s.person1, s.person2)]
+    points = [bone_points(scene, frames)]
+    for take in takes:
+        scene_takes.show_take(scene, take)
+        points.append(bone_points(scene, frames))
+    for obj, action in zip((s.person1, s.person2), shown):
+        obj.animation_data.action = action
+    points = np.concatenate(points)
     flat = points.reshape(-1, 3)
     centre = (flat.min(axis=0) + flat.max(axis=0)) / 2
     extent = float(max(np.ptp(flat[:, 0]), np.ptp(flat[:, 1]), 1.5))
@@ -195,21 +203,26 @@ def write_png(pixels, path):
         bpy.data.images.remove(img)
 
 
-def compose(tiles, gap=4, gap_colour=(1.0, 1.0, 1.0)):
-    """Tiles [h, w, c] (same height) side by side, `gap` pixels of gap_colour between them."""
-    h, c = tiles[0].shape[0], tiles[0].shape[2]
-    spacer = np.empty((h, gap, c), dtype=np.float32)
-    spacer[...] = (tuple(gap_colour) + (1.0,))[:c]
+def compose(tiles, gap=4, gap_colour=(1.0, 1.0, 1.0), axis=1):
+    """Images [h, w, c] side by side (axis=1, same heights) or stacked (axis=0, same widths),
+    `gap` pixels of gap_colour between them."""
+    c = tiles[0].shape[2]
     parts = []
     for i, tile in enumerate(tiles):
-        parts += ([spacer] if i else []) + [tile.astype(np.float32)]
-    return np.concatenate(parts, axis=1)
+        if i:
+            shape = list(tile.shape)
+            shape[axis] = gap
+            spacer = np.empty(shape, dtype=np.float32)
+            spacer[...] = (tuple(gap_colour) + (1.0,))[:c]
+            parts.append(spacer)
+        parts.append(tile.astype(np.float32))
+    return np.concatenate(parts, axis=axis)
 
 
-def filmstrip(scene, path, n=6, scale=50):
-    """Renders n frames spread over the scene's range with the scene camera at `scale` percent of
-    the render resolution, each stamped with its frame and time, and writes them side by side as
-    one PNG; returns its (width, height). The scene's render settings are left as they were."""
+def render_tiles(scene, frames, scale=50, label=""):
+    """[h, w, 4] renders of the given frames with the scene camera at `scale` percent of the
+    render resolution, each stamped with `label`, its frame and time (from the range's start);
+    the scene's render settings are left as they were."""
     r = scene.render
     stamp_flags = [p.identifier for p in r.bl_rna.properties if p.identifier.startswith("use_stamp_")]
     saved = {k: getattr(r, k) for k in stamp_flags + ["filepath", "resolution_percentage", "use_stamp",
@@ -223,10 +236,10 @@ def filmstrip(scene, path, n=6, scale=50):
             setattr(r, k, k == "use_stamp_note")
         r.stamp_font_size = max(12, int(r.resolution_y * scale / 100 / 22))
         with tempfile.TemporaryDirectory(prefix="hitmm_filmstrip_") as tmp:
-            for i, f in enumerate(sample_frames(scene, n)):
+            for i, f in enumerate(frames):
                 scene.frame_set(f)
                 t = (f - scene.frame_start) / (r.fps / r.fps_base)
-                r.stamp_note_text = f"frame {f}  {t:.1f} s"
+                r.stamp_note_text = f"{label}frame {f}  {t:.1f} s"
                 r.filepath = os.path.join(tmp, f"tile{i}.png")
                 bpy.ops.render.render(write_still=True)
                 tiles.append(read_png(r.filepath))
@@ -234,7 +247,27 @@ def filmstrip(scene, path, n=6, scale=50):
         for k, v in saved.items():
             setattr(r, k, v)
         scene.frame_set(frame)
-    strip = compose(tiles)
+    return tiles
+
+
+def _write(image, path):
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    write_png(strip, path)
-    return strip.shape[1], strip.shape[0]
+    write_png(image, path)
+    return image.shape[1], image.shape[0]
+
+
+def filmstrip(scene, path, n=6, scale=50):
+    """n frames spread over the scene's range (see render_tiles) side by side in one PNG;
+    returns its (width, height)."""
+    return _write(compose(render_tiles(scene, sample_frames(scene, n), scale)), path)
+
+
+def before_after(scene, base, edit, first, last, path, n=6, scale=50):
+    """Two filmstrips of n frames spread over scene frames [first, last], take `base` above and
+    take `edit` below, in one PNG; returns its (width, height). `edit` is shown afterwards."""
+    frames = sorted({int(round(f)) for f in np.linspace(first, last, max(n, 1))})
+    rows = []
+    for take, label in ((base, "before  "), (edit, "after  ")):
+        scene_takes.show_take(scene, take)
+        rows.append(compose(render_tiles(scene, frames, scale, label)))
+    return _write(compose(rows, gap=8, axis=0), path)

@@ -1,5 +1,11 @@
 #include "hitmm/motion/runtime.h"
 
+#include <fstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+#include <torch/version.h>
+
 #include <cstdlib>
 #include <mutex>
 #include <string>
@@ -43,5 +49,29 @@ void set_num_threads(int n) {
 }
 
 int num_threads() { return at::get_num_threads(); }
+
+}  // namespace hitmm
+
+namespace hitmm {
+
+namespace {
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+std::string machine_description_json() {
+  nlohmann::json j = {{"cores", std::thread::hardware_concurrency()},
+                      {"threads", num_threads()},
+                      {"cpu", cpu_model()},
+                      {"libtorch", TORCH_VERSION}};
+  return j.dump();
+}
 
 }  // namespace hitmm

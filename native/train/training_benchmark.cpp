@@ -1,12 +1,9 @@
 #include "hitmm/train/training_benchmark.h"
 
 #include <chrono>
-#include <fstream>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 #include <torch/torch.h>
-#include <torch/version.h>
 
 #include "hitmm/motion/atomic_file.h"
 #include "hitmm/motion/errors.h"
@@ -24,23 +21,7 @@ TokenizerConfig resolve(const std::string& config) {
   return TokenizerConfig::from_json(read_file(config), config);
 }
 
-std::string cpu_model() {
-  std::ifstream in("/proc/cpuinfo");
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  }
-  return "unknown";
-}
-
 }  // namespace
-
-std::string machine_description_json() {
-  nlohmann::json j = {{"cores", std::thread::hardware_concurrency()},
-                      {"threads", num_threads()},
-                      {"cpu", cpu_model()},
-                      {"libtorch", TORCH_VERSION}};
-  return j.dump();
-}
 
 TrainingBenchmarkResult benchmark_tokenizer_training(const std::string& config_name,
                                                      int64_t batch_size, int64_t window,

@@ -1,6 +1,7 @@
 // Process-wide runtime settings. libtorch's intra-op thread pool starts with the machine's cores
 // (OpenMP would otherwise start with one thread on some machines); HITMM_NUM_THREADS overrides it.
 #pragma once
+#include <string>
 
 namespace hitmm {
 
@@ -9,5 +10,8 @@ void init_runtime();
 // Sets libtorch's intra-op thread count; n must be >= 1 (InvalidArgument otherwise).
 void set_num_threads(int n);
 int num_threads();
+
+// {"cores", "threads", "cpu", "libtorch"} as JSON: written beside every benchmark's figures.
+std::string machine_description_json();
 
 }  // namespace hitmm

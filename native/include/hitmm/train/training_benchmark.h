@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "hitmm/motion/runtime.h"  // machine_description_json
+
 namespace hitmm {
 
 struct TrainingBenchmarkResult {
@@ -20,8 +22,5 @@ struct TrainingBenchmarkResult {
 TrainingBenchmarkResult benchmark_tokenizer_training(const std::string& config, int64_t batch_size,
                                                      int64_t window, int64_t steps);
 
-// {"machine": {...}, "results": [...]}: cores, threads, CPU model and libtorch version beside the
-// figures, written atomically.
-std::string machine_description_json();
 
 }  // namespace hitmm
