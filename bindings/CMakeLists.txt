@@ -19,3 +19,11 @@ set(hitmm_py_files __init__.py __init__.pyi py.typed model.py)
 foreach(f ${hitmm_py_files})
   configure_file(python/hitmm/${f} ${HITMM_PYTHON_DIR}/hitmm/${f} COPYONLY)
 endforeach()
+
+# The Blender add-on as one installable zip, carrying this build's native module and the bundled
+# model: cmake --build build --target addon_zip  ->  build/hitmm_addon.zip
+add_custom_target(addon_zip
+  COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/blender_addon/make_zip.py ${HITMM_PYTHON_DIR}
+          ${PROJECT_SOURCE_DIR}/models/default ${PROJECT_BINARY_DIR}/hitmm_addon.zip
+  DEPENDS _hitmm
+  COMMENT "hitmm_addon.zip: the Blender add-on with the native module and the default model")

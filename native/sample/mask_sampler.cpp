@@ -32,6 +32,12 @@ void SamplingOptions::validate() const {
   check_range(static_cast<double>(top_k), 0, 1e9, "top_k");
 }
 
+at::Tensor remask_counts(const at::Tensor& editable, int64_t i, int64_t I) {
+  const double t = I > 1 ? static_cast<double>(i) / static_cast<double>(I - 1) : 0.0;
+  auto n = at::round(editable.to(at::kDouble) * std::cos(M_PI / 2.0 * t)).clamp_min(1).to(at::kLong);
+  return at::minimum(n, editable);
+}
+
 at::Tensor sample_base_layer(Tmt& tmt, const at::Tensor& cond, const at::Tensor& lengths,
                              const at::Tensor& known, const at::Tensor& editable_in,
                              const SamplingOptions& options, const at::Generator& generator,
@@ -52,9 +58,7 @@ at::Tensor sample_base_layer(Tmt& tmt, const at::Tensor& cond, const at::Tensor&
   auto score = at::where(editable, at::full({B, L}, -1.0, at::kDouble), fixed_score);
   const int64_t I = options.iterations;
   for (int64_t i = 0; i < I; ++i) {
-    const double t = I > 1 ? static_cast<double>(i) / static_cast<double>(I - 1) : 0.0;
-    auto n_mask = at::round(m.to(at::kDouble) * std::cos(M_PI / 2.0 * t)).clamp_min(1).to(at::kLong);
-    n_mask = at::minimum(n_mask, m);                                   // [B]
+    auto n_mask = remask_counts(m, i, I);                              // [B]
     auto rank = score.argsort(/*stable=*/true, 1).argsort(/*stable=*/true, 1);  // [B, L] 0 = least sure
     auto masked = rank < n_mask.unsqueeze(1);                          // [B, L]
     auto input = at::where(masked, at::full_like(tokens, mask_token(n_codes)), tokens);

@@ -59,6 +59,23 @@ TEST(TokenSampling, ZeroTemperatureAndTopOneAreTheArgmax) {
   EXPECT_THROW(sample_codes(logits, 1.0, -2, gen), InvalidArgument);
 }
 
+TEST(MaskSampler, RemaskCountsFollowTheCosineSchedule) {
+  auto m = torch::tensor({40, 7, 1}, torch::kLong);
+  const int64_t I = 12;
+  auto previous = m.clone();
+  for (int64_t i = 0; i < I; ++i) {
+    auto n = remask_counts(m, i, I);
+    const double t = static_cast<double>(i) / (I - 1);
+    EXPECT_EQ(n[0].item<int64_t>(), std::max<int64_t>(1, std::llround(40 * std::cos(M_PI / 2 * t)))) << i;
+    EXPECT_TRUE((n <= previous).all().item<bool>()) << i;  // never more than the iteration before
+    EXPECT_TRUE((n >= 1).all().item<bool>());
+    previous = n;
+  }
+  EXPECT_TRUE(remask_counts(m, 0, I).equal(m));                           // all masked first
+  EXPECT_TRUE(remask_counts(m, I - 1, I).equal(torch::ones({3}, torch::kLong)));  // one at the end
+  EXPECT_TRUE(remask_counts(m, 0, 1).equal(m));
+}
+
 TEST(MaskSampler, FillsEveryEditablePositionAndKeepsTheRest) {
   c10::InferenceMode guard;
   auto tmt = tiny_tmt();

@@ -32,6 +32,10 @@ struct SamplingOptions {
 // (the sampler throws Cancelled).
 using IterationCallback = std::function<bool(int64_t, int64_t)>;
 
+// Positions masked at iteration i of I: max(1, round(cos(pi / 2 * t_i) * m)) capped at m,
+// t_i = i / (I - 1) (0 when I = 1). editable [B] int64 -> [B] int64.
+at::Tensor remask_counts(const at::Tensor& editable, int64_t iteration, int64_t iterations);
+
 // cond [B, Dt]; lengths [B] int64 per-person token lengths n_b; known [B, 2n] int64 codes (read
 // where not editable); editable [B, 2n] bool (only real positions count) -> [B, 2n] int64 codes
 // at real positions, [PAD] after them. Inference mode and tmt->eval() are the caller's.

@@ -1,0 +1,98 @@
+"""hitmm.load() and Model.generate / edit on the bundled default model."""
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import hitmm
+
+
+@pytest.fixture(scope="module")
+def model():
+    return hitmm.load()
+
+
+def test_generate_returns_numpy_interaction_of_the_asked_length(model):
+    inter = model.generate("two people shake hands", seconds=2.0, seed=3)
+    assert inter.joints.shape == (2, 60, 22, 3)
+    assert inter.joints.dtype == np.float32
+    assert inter.rotations.shape == (2, 60, 22, 4)
+    assert inter.text == "two people shake hands" and inter.seed == 3
+    assert np.isfinite(inter.joints).all()
+    assert model.min_frames <= 60 <= model.max_frames
+
+
+def test_same_seed_same_interaction_and_variations_differ(model):
+    a = model.generate("a person waves and the other waves back", frames=45, seed=11)
+    b = model.generate("a person waves and the other waves back", frames=45, seed=11)
+    assert np.array_equal(a.joints, b.joints)
+    many = model.generate("a person waves and the other waves back", frames=45, seed=11, variations=3)
+    assert len(many) == 3
+    assert not np.array_equal(many[0].joints, many[1].joints)
+
+
+def test_bad_arguments_raise_value_error_naming_them(model):
+    with pytest.raises(ValueError, match="text"):
+        model.generate("")
+    with pytest.raises(ValueError, match="frames"):
+        model.generate("two people hug", frames=3)
+    with pytest.raises(ValueError, match="variations"):
+        model.generate("two people hug", variations=0)
+    with pytest.raises(ValueError, match="not both"):
+        model.generate("two people hug", frames=40, seconds=2)
+    with pytest.raises(ValueError, match="persons"):
+        model.edit(model.generate("two people hug", frames=40), "two people hug", 0, 10, persons="all")
+
+
+def test_unknown_words_warn_but_generate(model):
+    with pytest.warns(UserWarning, match="vocabulary"):
+        inter = model.generate("zyxxyq qwertzu", frames=30)
+    assert inter.n_frames == 30
+
+
+def test_progress_reports_and_cancels(model):
+    seen = []
+    model.generate("two people shake hands", frames=40, progress=lambda f, s: seen.append((f, s)))
+    assert seen[-1][0] == 1.0 and any(s == "tmt" for _, s in seen)
+    with pytest.raises(hitmm.Cancelled):
+        model.generate("two people shake hands", frames=40, progress=lambda f, s: f < 0.3)
+    assert issubclass(hitmm.Cancelled, RuntimeError)
+
+
+def test_edit_changes_only_the_region(model):
+    source = model.generate("two people shake hands", frames=90, seed=5)
+    edited = model.edit(source, "one person pushes the other", 30, 60, seed=2)
+    assert np.array_equal(edited.joints[:, :30], source.joints[:, :30])
+    assert np.array_equal(edited.joints[:, 60:], source.joints[:, 60:])
+    assert not np.array_equal(edited.joints[:, 32:58], source.joints[:, 32:58])
+    second = model.edit(source, "one person pushes the other", 30, 60, persons="second", seed=2)
+    assert np.array_equal(second.joints[0], source.joints[0])
+
+
+def test_the_gil_is_released_and_threads_agree_with_sequential_calls(model):
+    sequential = [model.generate("two people hug", frames=60, seed=s).joints for s in range(3)]
+    results = [None] * 3
+    ticks = []
+    stop = threading.Event()
+
+    def ticker():
+        while not stop.is_set():
+            ticks.append(time.monotonic())
+            time.sleep(0.001)
+
+    def work(s):
+        results[s] = model.generate("two people hug", frames=60, seed=s).joints
+
+    clock = threading.Thread(target=ticker)
+    clock.start()
+    workers = [threading.Thread(target=work, args=(s,)) for s in range(3)]
+    for w in workers:
+        w.start()
+    for w in workers:
+        w.join()
+    stop.set()
+    clock.join()
+    for s in range(3):
+        assert np.array_equal(results[s], sequential[s])
+    assert len(ticks) > 5  # Python kept running while the model did
