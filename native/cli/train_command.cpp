@@ -64,6 +64,9 @@ void add_generator_stage(CLI::App& train, GeneratorStage stage, const std::strin
   cmd->add_option("--max-minutes", o->max_minutes, "stop (with a checkpoint) after this wall time");
   cmd->add_option("--crop-tokens", o->crop_tokens, "tmt/trt: train on windows of at most this many tokens per person (0 = whole clips)")
       ->capture_default_str();
+  if (stage == GeneratorStage::tmt) {
+    cmd->add_flag("--step-unroll", o->step_unroll, "also train on remasked first-pass predictions (2x the cost)");
+  }
   cmd->add_option("--note", o->recipe_note, "free text kept in the model's recipe");
   cmd->add_flag("--resume", o->resume, "continue from <model>/<stage>.state when it exists");
   cmd->add_flag("--quiet", o->quiet, "no progress bar");

@@ -101,13 +101,19 @@ Stage tmt_stage(const GeneratorTrainOptions& o, const TokenDataset& data, int64_
   s.modules->register_module("tmt", tmt.ptr());
   s.config_json = Json{{"tmt", Json::parse(config.to_json())}, {"text", Json::parse(text_config.to_json())}}.dump();
   s.reseed_dropout = [tmt](uint64_t seed) mutable { tmt->set_dropout_seed(seed); };
-  s.loss = [text, tmt, config](const MotionTokenBatch& b, at::Generator& gen) mutable {
+  const bool unroll = o.step_unroll;
+  s.loss = [text, tmt, config, unroll](const MotionTokenBatch& b, at::Generator& gen) mutable {
     auto base = b.tokens.select(2, 0);  // [B, 2n]
     auto masked = mask_for_training(base, b.lengths, config.n_codes, gen);
     auto drop = sample_cond_drop(base.size(0), config.cond_drop_prob, gen);
     auto cond = text->encode(b.captions);  // [B, Dt], trained with the TMT
     auto logits = tmt(masked.input, b.lengths, cond, drop, b.swap);  // [B, 2n, n_codes]
     auto loss = masked_cross_entropy(logits, base, masked.selected);
+    if (unroll) {
+      auto second = step_unroll(masked, logits.detach(), b.lengths, config.n_codes, 1.0 / 12.0);
+      auto logits2 = tmt(second.input, b.lengths, cond, drop, b.swap);
+      loss = 0.5 * (loss + masked_cross_entropy(logits2, base, second.selected));
+    }
     torch::NoGradGuard no_grad;
     auto right = logits.argmax(-1).eq(base) & masked.selected;
     auto accuracy = right.sum().to(torch::kFloat) / masked.selected.sum().clamp_min(1).to(torch::kFloat);
@@ -185,7 +191,7 @@ Json run_identity(const GeneratorTrainOptions& o) {
   return {{"stage", stage_name(o.stage)}, {"config", o.config}, {"data", o.data},
           {"steps", o.steps}, {"batch_size", o.batch_size}, {"lr", o.lr}, {"warmup", o.warmup},
           {"weight_decay", o.weight_decay}, {"seed", o.seed}, {"max_frames", o.max_frames},
-          {"crop_tokens", o.crop_tokens}};
+          {"crop_tokens", o.crop_tokens}, {"step_unroll", o.step_unroll}};
 }
 
 uint64_t step_seed(uint64_t seed, int64_t step) {

@@ -12,27 +12,12 @@
 #include "hitmm/tokenizer/tokenizer_checkpoint.h"
 #include "hitmm/train/lr_schedule.h"
 #include "hitmm/train/tokenizer_trainer.h"
-#include "../test_support.h"
+#include "train_test_support.h"
 
 namespace hitmm {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string tiny_dataset() {
-  const fs::path root = fs::path(::testing::TempDir()) / "train_tiny";
-  if (fs::exists(root / "test.txt")) return root.string();
-  std::string train, test;
-  for (int i = 0; i < 6; ++i) {
-    auto in = Interaction::from_joints(test::smooth_pair(70 + 5 * i, 300 + i));
-    write_interhuman_clip(root.string(), std::to_string(i), in, {"two people move"});
-    (i < 5 ? train : test) += std::to_string(i) + "\n";
-  }
-  write_file_atomic((root / "train.txt").string(), train);
-  write_file_atomic((root / "val.txt").string(), "");
-  write_file_atomic((root / "test.txt").string(), test);
-  return root.string();
-}
 
 std::string tiny_config() {
   const std::string path = ::testing::TempDir() + "/tiny_tokenizer.json";
@@ -50,7 +35,7 @@ std::string tiny_config() {
 TokenizerTrainOptions tiny_options(const std::string& out) {
   TokenizerTrainOptions o;
   o.config = tiny_config();
-  o.data = {tiny_dataset()};
+  o.data = {test::tiny_dataset()};
   o.out_dir = (fs::path(::testing::TempDir()) / out).string();
   fs::remove_all(o.out_dir);
   o.steps = 12;

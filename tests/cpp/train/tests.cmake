@@ -1,6 +1,7 @@
 # Tests of the train layer (trainers, schedules, resumable states).
 add_executable(hitmm_train_tests
   cpp/train/test_tokenizer_trainer.cpp
+  cpp/train/test_generator_trainer.cpp
 )
 target_link_libraries(hitmm_train_tests PRIVATE hitmm_train GTest::gtest_main)
 target_compile_definitions(hitmm_train_tests PRIVATE HITMM_TEST_DATA_DIR="${HITMM_TEST_DATA_DIR}")

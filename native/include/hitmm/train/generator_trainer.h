@@ -37,6 +37,8 @@ struct GeneratorTrainOptions {
   bool resume = false;
   bool quiet = false;
   int64_t max_frames = 301;         // clips are cut to their first max_frames frames
+  bool step_unroll = false;         // tmt: a second pass on the remasked first-pass predictions
+                                    // (tau + 1/12, one inference iteration); twice the cost
   int64_t crop_tokens = 40;         // tmt / trt: random windows of at most this many tokens per person
   std::string recipe_note;          // free text kept in the manifest's recipe
 

@@ -1,0 +1,110 @@
+// The generator stages' trainers: exact resume for every stage, and a loadable model folder.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include <torch/torch.h>
+
+#include "hitmm/model/stage_files.h"
+#include "hitmm/motion/atomic_file.h"
+#include "hitmm/motion/errors.h"
+#include "hitmm/sample/pipeline.h"
+#include "hitmm/sample/random_model.h"
+#include "hitmm/train/generator_trainer.h"
+#include "train_test_support.h"
+
+namespace hitmm {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string tiny_transformer_config() {
+  const std::string path = ::testing::TempDir() + "/tiny_transformer_" + std::to_string(::getpid()) + ".json";
+  write_file_atomic(path, R"({"name": "tiny", "latent": 32, "layers": 1, "heads": 2, "ff": 64})");
+  return path;
+}
+
+// A model folder holding only a (random, tiny) tokenizer.
+std::string tokenizer_only(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / (name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  RandomModelSpec spec;
+  spec.tokenizer.conv.width = 16;
+  spec.tokenizer.conv.depth = 1;
+  spec.tokenizer.quantizer.n_layers = 3;
+  spec.tokenizer.quantizer.n_codes = 32;
+  spec.tokenizer.quantizer.code_dim = 16;
+  write_random_model(dir.string(), spec);
+  for (const char* f : {"text_encoder.pt", "tmt.ckpt", "trt.ckpt", "length.ckpt", "placement.ckpt", "manifest.json"}) {
+    fs::remove(dir / f);
+  }
+  return dir.string();
+}
+
+GeneratorTrainOptions options(GeneratorStage stage, const std::string& dir) {
+  GeneratorTrainOptions o;
+  o.stage = stage;
+  o.config = tiny_transformer_config();
+  o.data = {test::tiny_dataset()};
+  o.model_dir = dir;
+  o.steps = 6;
+  o.batch_size = 4;
+  o.warmup = 2;
+  o.lr = 1e-3;
+  o.checkpoint_every = 2;
+  o.quiet = true;
+  return o;
+}
+
+void expect_same_weights(const torch::nn::Module& a, const torch::nn::Module& b, const std::string& what) {
+  auto pa = a.named_parameters(), pb = b.named_parameters();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (const auto& p : pa) EXPECT_TRUE(p.value().equal(pb[p.key()])) << what << " " << p.key();
+}
+
+TEST(GeneratorTrainer, EveryStageResumesExactlyAndTheFolderLoads) {
+  const auto whole = tokenizer_only("gen_whole"), split = tokenizer_only("gen_split");
+  for (auto stage : {GeneratorStage::tmt, GeneratorStage::trt, GeneratorStage::length}) {
+    auto r = train_generator_stage(options(stage, whole));
+    EXPECT_TRUE(r.finished);
+    EXPECT_TRUE(std::isfinite(r.last_loss));
+    auto first = options(stage, split);
+    first.stop_after = 3;
+    EXPECT_FALSE(train_generator_stage(first).finished);
+    auto rest = options(stage, split);
+    rest.resume = true;
+    EXPECT_EQ(train_generator_stage(rest).steps_done, 6);
+  }
+  auto in = [](const std::string& dir, const char* f) { return (fs::path(dir) / f).string(); };
+  expect_same_weights(*load_tmt(in(whole, "tmt.ckpt")), *load_tmt(in(split, "tmt.ckpt")), "tmt");
+  expect_same_weights(*load_trt(in(whole, "trt.ckpt")), *load_trt(in(split, "trt.ckpt")), "trt");
+  expect_same_weights(*load_length_estimator(in(whole, "length.ckpt")),
+                      *load_length_estimator(in(split, "length.ckpt")), "length");
+  expect_same_weights(*load_placement_estimator(in(whole, "placement.ckpt")),
+                      *load_placement_estimator(in(split, "placement.ckpt")), "placement");
+  ASSERT_TRUE(fs::exists(in(whole, "manifest.json")));
+  GenerateOptions g;
+  g.text = "two people wave";
+  g.frames = 40;
+  EXPECT_EQ(Pipeline::load(whole).generate(g).interactions[0].n_frames(), 40);
+}
+
+TEST(GeneratorTrainer, ResumingWithOtherOptionsOrWithoutATokenizerIsRefused) {
+  const auto dir = tokenizer_only("gen_refuse");
+  auto first = options(GeneratorStage::tmt, dir);
+  first.stop_after = 2;
+  train_generator_stage(first);
+  auto other = options(GeneratorStage::tmt, dir);
+  other.resume = true;
+  other.lr = 5e-4;
+  EXPECT_THROW(train_generator_stage(other), InvalidArgument);
+  auto none = options(GeneratorStage::tmt, (fs::path(::testing::TempDir()) / "no_model_here").string());
+  EXPECT_THROW(train_generator_stage(none), Error);
+  auto bad = options(GeneratorStage::trt, dir);
+  bad.batch_size = 0;
+  EXPECT_THROW(train_generator_stage(bad), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace hitmm
