@@ -31,8 +31,8 @@ stage() {  # stage name, output file, options...
   [ -f "$run/$out" ] && return 0
   "$hitmm" train "$name" "${sets[@]}" --model "$run" --note "$note" --resume "$@"
 }
-stage tmt tmt.ckpt --steps 6000 --batch 64 --lr 5e-4 --warmup 300 --max-minutes "${HITMM_MIN_TMT:-30}"
-stage trt trt.ckpt --steps 4000 --batch 64 --lr 5e-4 --warmup 200 --max-minutes "${HITMM_MIN_TRT:-20}"
+stage tmt tmt.ckpt --steps 2000 --batch 64 --lr 6e-4 --warmup 100 --max-minutes "${HITMM_MIN_TMT:-30}"
+stage trt trt.ckpt --steps 1500 --batch 64 --lr 6e-4 --warmup 100 --max-minutes "${HITMM_MIN_TRT:-20}"
 stage length length.ckpt --steps 1500 --batch 128 --lr 1e-3 --warmup 100 --max-minutes "${HITMM_MIN_LENGTH:-5}"
 
 mkdir -p "$here/models/default"
