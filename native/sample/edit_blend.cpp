@@ -34,11 +34,14 @@ at::Tensor blend_region(const at::Tensor& source, const at::Tensor& regenerated,
   for (int64_t k = 0; k < len; ++k) {
     const double u = len > 1 ? static_cast<double>(k) / static_cast<double>(len - 1) : 0.0;
     auto moved = regenerated[start + k] + (d_left * (1.0 - u) + d_right * u);  // [22, 3]
-    double keep = 0.0;  // weight of the source
-    if (left && k < crossfade) keep = std::max(keep, 1.0 - static_cast<double>(k + 1) / (crossfade + 1));
-    if (right && len - 1 - k < crossfade) {
-      keep = std::max(keep, 1.0 - static_cast<double>(len - k) / (crossfade + 1));
-    }
+    // Weight of the source: a smoothstep from 1 to 0 over the crossfade (no velocity kink).
+    auto fade = [crossfade](int64_t from_border) {
+      const double x = static_cast<double>(from_border + 1) / static_cast<double>(crossfade + 1);
+      return 1.0 - x * x * (3.0 - 2.0 * x);
+    };
+    double keep = 0.0;
+    if (left && k < crossfade) keep = std::max(keep, fade(k));
+    if (right && len - 1 - k < crossfade) keep = std::max(keep, fade(len - 1 - k));
     out[start + k].copy_(source[start + k] * keep + moved * (1.0 - keep));
   }
   return out;

@@ -3,7 +3,8 @@
 // Outside [start, end) the source is returned exactly. Inside, the regenerated motion is moved in
 // X/Z so that its pelvis meets the source's at the region's first and last frames (the offset is
 // interpolated linearly between the two; a border at the clip's start or end has no constraint),
-// then crossfaded with the source over `crossfade` frames inside each interior border.
+// then crossfaded with the source (smoothstep weights) over `crossfade` frames inside each
+// interior border.
 #pragma once
 #include <ATen/core/Tensor.h>
 

@@ -7,7 +7,8 @@
 //   edit:     an Interaction's tokens, the region's tokens masked (both persons, or one while the
 //             other is kept) and regenerated, decoded; outside the region the input is returned
 //             exactly, inside the regenerated motion is aligned to the input at the region's
-//             borders and crossfaded over edit_crossfade_frames frames, so the seams are smooth.
+//             borders and crossfaded (smoothstep) over edit_crossfade_frames frames, so the seams
+//             are smooth.
 //
 // Same seed and inputs -> the same interaction, bit for bit, on the same machine. A loaded
 // Pipeline is immutable: concurrent generate / edit calls are safe and give what sequential calls
@@ -26,7 +27,7 @@
 
 namespace hitmm {
 
-constexpr int64_t edit_crossfade_frames = 4;
+constexpr int64_t edit_crossfade_frames = 8;
 constexpr int64_t max_variations = 64;
 
 // (fraction done in [0, 1], stage: "text", "length", "tmt", "trt", "decode") -> keep going?
