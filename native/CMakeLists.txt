@@ -85,8 +85,14 @@ add_library(hitmm_train STATIC
 target_link_libraries(hitmm_train PUBLIC hitmm_data hitmm_sample PRIVATE nlohmann_json::nlohmann_json)
 target_precompile_headers(hitmm_train PRIVATE <torch/torch.h>)
 
-# eval: benchmarks of generation (the evaluator and metrics are to come).
+# eval: the evaluator, the metrics, `hitmm eval`, and the generation benchmark.
 add_library(hitmm_eval STATIC
+  eval/evaluator.cpp
+  eval/evaluator_trainer.cpp
+  eval/metrics.cpp
+  eval/physical_metrics.cpp
+  eval/evaluation.cpp
+  eval/evaluation_report.cpp
   eval/generation_benchmark.cpp
 )
 target_link_libraries(hitmm_eval PUBLIC hitmm_data hitmm_sample PRIVATE nlohmann_json::nlohmann_json)
@@ -100,7 +106,9 @@ add_executable(hitmm
   cli/data_command.cpp
   cli/train_command.cpp
   cli/bench_command.cpp
+  cli/bench_summary.cpp
   cli/generate_command.cpp
+  cli/eval_command.cpp
 )
 target_link_libraries(hitmm PRIVATE hitmm_data hitmm_sample hitmm_train hitmm_eval CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(hitmm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -4,7 +4,7 @@
 # stage resumes from its last checkpoint, finished stages are skipped.
 #   bash scripts/train_default_model.sh [work_dir]     (default: ./work)
 # Wall-time budgets (minutes) per stage: HITMM_MIN_TOKENIZER, HITMM_MIN_TMT, HITMM_MIN_TRT,
-# HITMM_MIN_LENGTH. The recipe (data seed, configs, steps, times) lands in the model's manifest.
+# HITMM_MIN_LENGTH, HITMM_MIN_EVALUATOR. The recipe (data seed, configs, steps, times) lands in the model's manifest.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 hitmm=${HITMM_BIN:-$here/build/hitmm}
@@ -34,10 +34,16 @@ stage() {  # stage name, output file, options...
 stage tmt tmt.ckpt --steps 2000 --batch 64 --lr 6e-4 --warmup 100 --max-minutes "${HITMM_MIN_TMT:-30}"
 stage trt trt.ckpt --steps 1500 --batch 64 --lr 6e-4 --warmup 100 --max-minutes "${HITMM_MIN_TRT:-20}"
 stage length length.ckpt --steps 1500 --batch 128 --lr 1e-3 --warmup 100 --max-minutes "${HITMM_MIN_LENGTH:-5}"
+# The evaluator that `hitmm eval` grades with: its own seed and architecture (GRUs, not the
+# generator's transformer); its steps, seed and data are kept in the file's metadata.
+if [ ! -f "$run/evaluator.ckpt" ]; then
+  "$hitmm" train evaluator "${sets[@]}" --out "$run/evaluator.ckpt" --steps 1600 --batch 64 --lr 1e-3 \
+    --seed 7 --max-minutes "${HITMM_MIN_EVALUATOR:-15}"
+fi
 
 mkdir -p "$here/models/default"
 for f in manifest.json tokenizer.ckpt text_encoder.pt tmt.ckpt trt.ckpt length.ckpt placement.ckpt \
-         tokenizer_eval.json recipe.json; do
+         evaluator.ckpt tokenizer_eval.json recipe.json; do
   cp "$run/$f" "$here/models/default/$f"
 done
 du -sh "$here/models/default"

@@ -27,6 +27,7 @@ include(cpp/train/tests.cmake)
 include(cpp/text/tests.cmake)
 include(cpp/model/tests.cmake)
 include(cpp/sample/tests.cmake)
+include(cpp/eval/tests.cmake)
 
 if(HITMM_BUILD_PYTHON)
   add_test(NAME python_tests

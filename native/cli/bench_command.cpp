@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_summary.h"
 #include "commands.h"
 #include "hitmm/motion/atomic_file.h"
 #include "hitmm/eval/generation_benchmark.h"
@@ -15,31 +16,34 @@ namespace hitmm::cli {
 namespace {
 
 struct TrainBenchArgs {
+  bool tmt = false;  // else the tokenizer
   std::vector<std::string> configs{"default", "paper"};
   int64_t batch = 64;
-  int64_t window = 64;
+  int64_t window = 64;  // tokenizer: frames per window; TMT: tokens per person
   int64_t steps = 10;
   std::string out = "bench/results";
 };
 
-void run_train_tokenizer(const TrainBenchArgs& a) {
+void run_train(const TrainBenchArgs& a) {
   nlohmann::json results = nlohmann::json::array();
+  const char* unit = a.tmt ? "sequences" : "windows";
   for (const auto& config : a.configs) {
-    auto r = benchmark_tokenizer_training(config, a.batch, a.window, a.steps);
-    std::cout << "tokenizer training, config " << r.config << ": " << r.items_per_second
-              << " windows/s (batch " << r.batch_size << " x " << r.window << " frames, "
+    auto r = a.tmt ? benchmark_tmt_training(config, a.batch, a.window, a.steps)
+                   : benchmark_tokenizer_training(config, a.batch, a.window, a.steps);
+    std::cout << (a.tmt ? "TMT" : "tokenizer") << " training, config " << r.config << ": " << r.items_per_second
+              << " " << unit << "/s (batch " << r.batch_size << " x " << r.window << (a.tmt ? " tokens, " : " frames, ")
               << r.steps << " steps, " << r.threads << " threads)\n";
     results.push_back({{"config", r.config}, {"batch", r.batch_size}, {"window", r.window},
                        {"steps", r.steps}, {"threads", r.threads}, {"seconds", r.seconds},
-                       {"windows_per_second", r.items_per_second}});
+                       {std::string(unit) + "_per_second", r.items_per_second}});
   }
   std::filesystem::create_directories(a.out);
-  const auto path = (std::filesystem::path(a.out) / "train_tokenizer.json").string();
-  nlohmann::json doc = {{"benchmark", "train-tokenizer"},
+  const auto path = (std::filesystem::path(a.out) / (a.tmt ? "train_tmt.json" : "train_tokenizer.json")).string();
+  nlohmann::json doc = {{"benchmark", a.tmt ? "train-tmt" : "train-tokenizer"},
                         {"machine", nlohmann::json::parse(machine_description_json())},
                         {"results", results}};
   write_file_atomic(path, doc.dump(2) + "\n");
-  std::cout << "wrote " << path << "\n";
+  std::cout << "wrote " << path << " and " << write_bench_summary(a.out) << "\n";
 }
 
 struct GenerateBenchArgs {
@@ -76,7 +80,7 @@ void run_generate(const GenerateBenchArgs& a) {
                         {"machine", nlohmann::json::parse(machine_description_json())},
                         {"results", results}};
   write_file_atomic(path, doc.dump(2) + "\n");
-  std::cout << "wrote " << path << "\n";
+  std::cout << "wrote " << path << " and " << write_bench_summary(a.out) << "\n";
 }
 
 }  // namespace
@@ -91,7 +95,26 @@ void add_bench_command(CLI::App& app) {
   train->add_option("--window", a->window, "frames per window")->capture_default_str();
   train->add_option("--steps", a->steps, "timed steps (after 2 warm-up steps)")->capture_default_str();
   train->add_option("--out", a->out, "folder for the JSON result")->capture_default_str();
-  train->callback([a] { run_guarded("bench train-tokenizer", [&] { run_train_tokenizer(*a); }); });
+  train->callback([a] { run_guarded("bench train-tokenizer", [&] { run_train(*a); }); });
+
+  auto t = std::make_shared<TrainBenchArgs>();
+  t->tmt = true;
+  t->batch = 32;
+  t->window = 40;
+  auto* tmt = bench->add_subcommand("train-tmt", "TMT training throughput (sequences/s)");
+  tmt->add_option("--config", t->configs, "configs to time")->capture_default_str();
+  tmt->add_option("--batch", t->batch, "sequences per step")->capture_default_str();
+  tmt->add_option("--tokens", t->window, "tokens per person (the sequence is twice as long)")->capture_default_str();
+  tmt->add_option("--steps", t->steps, "timed steps (after 2 warm-up steps)")->capture_default_str();
+  tmt->add_option("--out", t->out, "folder for the JSON result")->capture_default_str();
+  tmt->callback([t] { run_guarded("bench train-tmt", [&] { run_train(*t); }); });
+
+  auto summary_dir = std::make_shared<std::string>("bench/results");
+  auto* summary = bench->add_subcommand("summary", "rewrite <results>/summary.md from the results there");
+  summary->add_option("--out", *summary_dir, "the results folder")->capture_default_str();
+  summary->callback([summary_dir] {
+    run_guarded("bench summary", [&] { std::cout << "wrote " << write_bench_summary(*summary_dir) << "\n"; });
+  });
 
   auto g = std::make_shared<GenerateBenchArgs>();
   auto* gen = bench->add_subcommand("generate", "inference time per sentence (AITS), by stage, and throughput");

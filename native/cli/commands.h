@@ -5,11 +5,18 @@
 
 #include <CLI/CLI.hpp>
 
+namespace hitmm {
+struct SamplingOptions;
+}
+
 namespace hitmm::cli {
 
 // Runs a subcommand's body: a hitmm::Error is printed as "hitmm <command>: <message>" and exits 2;
 // any other exception exits 1 with an "internal error" message. Never lets an exception escape.
 void run_guarded(const std::string& command, const std::function<void()>& body);
+
+// --iterations, --cfg-tmt, --cfg-trt, --temperature, --top-k (generate, edit, eval).
+void add_sampling_options(CLI::App& cmd, SamplingOptions& s);
 
 void add_convert_command(CLI::App& app);
 void add_synth_command(CLI::App& app);
@@ -18,5 +25,6 @@ void add_train_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
 void add_edit_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
 
 }  // namespace hitmm::cli

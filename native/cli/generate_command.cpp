@@ -15,15 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void add_sampling_options(CLI::App& cmd, SamplingOptions& s) {
-  cmd.add_option("--iterations", s.iterations, "TMT decoding iterations [1, 100]")->capture_default_str();
-  cmd.add_option("--cfg-tmt", s.cfg_tmt, "guidance scale of the base layer [0, 50]")->capture_default_str();
-  cmd.add_option("--cfg-trt", s.cfg_trt, "guidance scale of the residual layers [0, 50]")->capture_default_str();
-  cmd.add_option("--temperature", s.temperature, "sampling temperature [0, 10]; 0 = most likely code")
-      ->capture_default_str();
-  cmd.add_option("--top-k", s.top_k, "sample among the k most likely codes (0 = all)")->capture_default_str();
-}
-
 // FILE.json -> FILE.json; FILE.bvh -> FILE_person1.bvh + FILE_person2.bvh; FILE.npy -> joints
 // [2, T, 22, 3]. Variation v > 0 of several gets "_v<v>" before the extension.
 std::vector<std::string> write_output(const Interaction& inter, const std::string& out, int64_t v, int64_t count) {
@@ -76,6 +67,15 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 }  // namespace
+
+void add_sampling_options(CLI::App& cmd, SamplingOptions& s) {
+  cmd.add_option("--iterations", s.iterations, "TMT decoding iterations [1, 100]")->capture_default_str();
+  cmd.add_option("--cfg-tmt", s.cfg_tmt, "guidance scale of the base layer [0, 50]")->capture_default_str();
+  cmd.add_option("--cfg-trt", s.cfg_trt, "guidance scale of the residual layers [0, 50]")->capture_default_str();
+  cmd.add_option("--temperature", s.temperature, "sampling temperature [0, 10]; 0 = most likely code")
+      ->capture_default_str();
+  cmd.add_option("--top-k", s.top_k, "sample among the k most likely codes (0 = all)")->capture_default_str();
+}
 
 void add_generate_command(CLI::App& app) {
   auto o = std::make_shared<GenerateOptions>();

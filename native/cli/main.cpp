@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   hitmm::cli::add_data_command(app);
   hitmm::cli::add_train_command(app);
   hitmm::cli::add_bench_command(app);
+  hitmm::cli::add_eval_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

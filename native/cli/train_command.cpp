@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "hitmm/eval/evaluator_trainer.h"
 #include "hitmm/train/generator_trainer.h"
 #include "hitmm/train/tokenizer_trainer.h"
 
@@ -79,6 +80,29 @@ void add_generator_stage(CLI::App& train, GeneratorStage stage, const std::strin
   });
 }
 
+void add_evaluator(CLI::App& train) {
+  auto o = std::make_shared<EvaluatorTrainOptions>();
+  auto* cmd = train.add_subcommand("evaluator", "the contrastive motion/text evaluator that `hitmm eval` grades with");
+  cmd->add_option("--data", o->data, "InterHuman-format folder(s); their train splits are merged")->required();
+  cmd->add_option("--out", o->out, "the evaluator file to write (e.g. <model>/evaluator.ckpt)")->required();
+  cmd->add_option("--steps", o->steps, "training steps")->capture_default_str();
+  cmd->add_option("--batch", o->batch_size, "pairs per step")->capture_default_str();
+  cmd->add_option("--lr", o->lr, "peak learning rate")->capture_default_str();
+  cmd->add_option("--warmup", o->warmup, "linear warm-up steps")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the weights and the data order")->capture_default_str();
+  cmd->add_option("--width", o->config.width, "GRU and convolution width")->capture_default_str();
+  cmd->add_option("--max-minutes", o->max_minutes, "stop (and save) after this wall time");
+  cmd->add_flag("--quiet", o->quiet, "no progress lines");
+  cmd->callback([o] {
+    run_guarded("train evaluator", [&] {
+      auto r = train_evaluator(*o);
+      std::cout << "trained " << r.steps << " steps in " << r.seconds << " s, loss " << r.final_loss
+                << "; ground-truth R-precision on " << r.test_clips << " test clips (batch 32): top-1 "
+                << r.test_top[0] << ", top-3 " << r.test_top[2] << "\n";
+    });
+  });
+}
+
 }  // namespace
 
 void add_train_command(CLI::App& app) {
@@ -88,6 +112,7 @@ void add_train_command(CLI::App& app) {
   add_generator_stage(*train, GeneratorStage::tmt, "the Temporal Masked Transformer and the text encoder (stage 2)");
   add_generator_stage(*train, GeneratorStage::trt, "the Temporal Residual Transformer (stage 3)");
   add_generator_stage(*train, GeneratorStage::length, "the length and placement estimators");
+  add_evaluator(*train);
 }
 
 }  // namespace hitmm::cli

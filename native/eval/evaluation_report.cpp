@@ -1,0 +1,94 @@
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "hitmm/eval/evaluation.h"
+
+namespace hitmm {
+
+namespace {
+
+using Json = nlohmann::json;
+
+Json to_json(const MeanCi& v) { return Json{{"mean", v.mean}, {"ci95", v.ci95}}; }
+
+Json to_json(const PhysicalMetrics& p) {
+  return Json{{"foot_slide_cm_per_frame", p.foot_slide_cm}, {"ground_penetration_cm", p.penetration_cm},
+              {"interpenetration_frames", p.interpenetration}, {"jitter_m_per_s3", p.jitter},
+              {"swap_rate", p.swapped}};
+}
+
+std::string fixed(double v, int digits = 3) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
+  return buffer;
+}
+
+}  // namespace
+
+std::string EvaluationReport::to_json() const {
+  Json rows_json = Json::array();
+  for (const auto& r : rows) {
+    Json j{{"name", r.name},
+           {"r_precision_top1", hitmm::to_json(r.top1)},
+           {"r_precision_top2", hitmm::to_json(r.top2)},
+           {"r_precision_top3", hitmm::to_json(r.top3)},
+           {"fid", hitmm::to_json(r.fid)},
+           {"mm_dist", hitmm::to_json(r.mm_dist)},
+           {"diversity", hitmm::to_json(r.diversity)},
+           {"physics", hitmm::to_json(r.physics)}};
+    if (r.has_mmodality) j["mmodality"] = hitmm::to_json(r.mmodality);
+    rows_json.push_back(j);
+  }
+  Json edits_json = Json::array();
+  for (const auto& e : edits) {
+    edits_json.push_back(Json{{"task", e.task},
+                              {"from", e.from},
+                              {"to", e.to},
+                              {"clips", e.clips},
+                              {"r_precision_top3", hitmm::to_json(e.top3)},
+                              {"fid", hitmm::to_json(e.fid)},
+                              {"mm_dist", hitmm::to_json(e.mm_dist)},
+                              {"diversity", hitmm::to_json(e.diversity)},
+                              {"seam_jerk_ratio", hitmm::to_json(e.seam_jerk_ratio)},
+                              {"ground_truth_seam_jerk_ratio", e.ground_truth_seam_ratio}});
+  }
+  Json j{{"format", "hitmm.eval"}, {"version", 1},          {"model", model},
+         {"evaluator", evaluator}, {"clips", clips},         {"batch_size", batch_size},
+         {"repetitions", repetitions}, {"rows", rows_json}, {"editing", edits_json},
+         {"seconds", seconds}};
+  return j.dump(2) + "\n";
+}
+
+std::string EvaluationReport::to_markdown() const {
+  std::ostringstream md;
+  md << "Test split: " << clips << " clips; R-precision batch " << batch_size << "; mean of " << repetitions
+     << " repetitions ± 95% confidence interval.\n\n";
+  md << "| Methods | R Precision Top 1↑ | Top 2↑ | Top 3↑ | FID↓ | MM Dist↓ | Diversity→ | MModality↑ |\n";
+  md << "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    md << "| " << r.name << " | " << format_mean_ci(r.top1) << " | " << format_mean_ci(r.top2) << " | "
+       << format_mean_ci(r.top3) << " | " << format_mean_ci(r.fid) << " | " << format_mean_ci(r.mm_dist) << " | "
+       << format_mean_ci(r.diversity) << " | " << (r.has_mmodality ? format_mean_ci(r.mmodality) : "-") << " |\n";
+  }
+  md << "\n| Methods | Foot slide (cm/frame)↓ | Ground penetration (cm)↓ | Interpenetration (frames)↓ | "
+        "Jitter (m/s³)→ | Swap rate↓ |\n|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    const auto& p = r.physics;
+    md << "| " << r.name << " | " << fixed(p.foot_slide_cm) << " | " << fixed(p.penetration_cm) << " | "
+       << fixed(p.interpenetration) << " | " << fixed(p.jitter, 1) << " | " << fixed(p.swapped) << " |\n";
+  }
+  if (!edits.empty()) {
+    md << "\n| Editing (" << edits.front().clips << " clips) | Region | R Precision Top 3↑ | FID↓ | MM Dist↓ | "
+          "Diversity→ | Seam jerk ratio (ground truth) |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& e : edits) {
+      md << "| " << e.task << " | " << fixed(100 * e.from, 0) << "–" << fixed(100 * e.to, 0) << "% | "
+         << format_mean_ci(e.top3) << " | " << format_mean_ci(e.fid) << " | " << format_mean_ci(e.mm_dist) << " | "
+         << format_mean_ci(e.diversity) << " | " << format_mean_ci(e.seam_jerk_ratio, 2) << " ("
+         << fixed(e.ground_truth_seam_ratio, 2) << ") |\n";
+    }
+  }
+  return md.str();
+}
+
+}  // namespace hitmm

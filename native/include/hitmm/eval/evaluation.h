@@ -1,0 +1,88 @@
+// `hitmm eval`: the generator graded by the evaluator on a test split, laid out like the paper's
+// Table II, with the ground truth graded the same way, the physical metrics beside both, and an
+// editing table (prefix / in-between / suffix) like the paper's Table VIII.
+//
+// Protocol (InterGen's, reference numbers in ../shared/docs): every test clip (its first caption,
+// its first max_frames frames) is generated once per repetition with the clip's length and a seed
+// of (seed, repetition, clip); each repetition gives R-precision top-1/2/3 in shuffled batches of
+// batch_size, FID against the ground truth's embeddings, MM Dist, Diversity (diversity_pairs
+// random pairs) and MModality; each figure is the mean of the repetitions +- 1.96 std / sqrt(n).
+//   Ground truth: the same figures on the clips themselves (batches reshuffled per repetition);
+//     its FID is that of a bootstrap resample of the ground truth against the whole, i.e. the
+//     noise floor of the measure on a test set of this size.
+//   MModality: mm_generations generations of each of the first mm_texts captions, made once; each
+//     repetition draws mm_pairs new pairs per caption.
+//   Editing: for the first edit_clips clips of at least 60 frames, the region (prefix = frames
+//     [0, 25%), in-between = [25%, 75%), suffix = [75%, 100%)) is regenerated from the clip's own
+//     caption (persons = both) and the result graded as above against the ground truth; seams:
+//     the mean jerk of the frames whose jerk window straddles a region border, divided by the mean
+//     jerk inside the region (about 1 when a seam is as smooth as the motion around it), beside
+//     the same ratio of the ground truth.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hitmm/eval/metrics.h"
+#include "hitmm/eval/physical_metrics.h"
+#include "hitmm/sample/mask_sampler.h"
+
+namespace hitmm {
+
+struct EvaluationOptions {
+  std::string model_dir;            // the generator; empty = the default model
+  std::string evaluator;            // empty = <model dir>/evaluator.ckpt
+  std::vector<std::string> data;    // InterHuman-format roots
+  std::string split = "test";
+  int64_t batch_size = 32;          // R-precision batch (96 on InterHuman)
+  int64_t repetitions = 20;
+  int64_t max_clips = -1;           // -1: every clip of the split
+  int64_t max_frames = 300;
+  int64_t diversity_pairs = 300;
+  int64_t mm_texts = 100;           // 0: no MModality
+  int64_t mm_generations = 30;
+  int64_t mm_pairs = 10;
+  int64_t edit_clips = 100;         // 0: no editing table
+  int64_t edit_repetitions = 20;
+  uint64_t seed = 0;
+  SamplingOptions sampling;
+
+  void validate() const;            // InvalidArgument naming the field and its range
+};
+
+struct MetricsRow {
+  std::string name;
+  MeanCi top1, top2, top3, fid, mm_dist, diversity;
+  bool has_mmodality = false;
+  MeanCi mmodality;
+  PhysicalMetrics physics;          // mean over clips (and repetitions)
+};
+
+struct EditRow {
+  std::string task;                 // prefix | in-between | suffix
+  double from = 0.0, to = 0.0;      // the region as fractions of the clip
+  MeanCi top3, fid, mm_dist, diversity;
+  MeanCi seam_jerk_ratio;
+  double ground_truth_seam_ratio = 0.0;
+  int64_t clips = 0;
+};
+
+struct EvaluationReport {
+  std::string model;
+  std::string evaluator;
+  int64_t clips = 0;
+  int64_t batch_size = 0;
+  int64_t repetitions = 0;
+  std::vector<MetricsRow> rows;     // ground truth first
+  std::vector<EditRow> edits;
+  double seconds = 0.0;
+
+  std::string to_json() const;
+  std::string to_markdown() const;  // Table II layout, then physical metrics, then editing
+};
+
+using EvaluationLog = std::function<void(const std::string&)>;
+EvaluationReport evaluate(const EvaluationOptions& options, const EvaluationLog& log = {});
+
+}  // namespace hitmm

@@ -1,0 +1,121 @@
+// `hitmm eval` end to end on a tiny random model and a small procedural test split: the Table-II
+// rows with confidence intervals (ground truth first), the physical metrics, the editing table,
+// determinism, and the refusals of bad options.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <torch/torch.h>
+
+#include <filesystem>
+
+#include "eval_test_support.h"
+#include "hitmm/eval/evaluation.h"
+#include "hitmm/eval/evaluator_trainer.h"
+#include "hitmm/motion/errors.h"
+#include "../sample/tiny_model.h"
+#include "../test_errors.h"
+
+namespace hitmm {
+namespace {
+
+namespace fs = std::filesystem;
+
+EvaluationOptions small_evaluation() {
+  static const std::string model = test::make_tiny_model("eval");
+  static const std::string evaluator = [] {
+    EvaluatorTrainOptions t;
+    t.data = {test::eval_dataset()};
+    t.out = (fs::path(model) / "evaluator.ckpt").string();
+    t.config = test::tiny_evaluator_config();
+    t.steps = 5;
+    t.batch_size = 8;
+    t.max_frames = 120;
+    t.quiet = true;
+    train_evaluator(t);
+    return t.out;
+  }();
+  EvaluationOptions o;
+  o.model_dir = model;
+  o.data = {test::eval_dataset()};
+  o.max_frames = 120;
+  o.batch_size = 4;
+  o.repetitions = 2;
+  o.mm_texts = 2;
+  o.mm_generations = 3;
+  o.edit_clips = 3;
+  o.edit_repetitions = 1;
+  o.sampling.iterations = 2;
+  return o;
+}
+
+TEST(Evaluation, ReportsGroundTruthAndModelRowsWithIntervals) {
+  const auto report = evaluate(small_evaluation());
+  ASSERT_EQ(report.rows.size(), 2u);
+  EXPECT_EQ(report.rows[0].name, "Ground Truth");
+  EXPECT_EQ(report.repetitions, 2);
+  EXPECT_EQ(report.clips, 6);
+  for (const auto& row : report.rows) {
+    for (const auto* v : {&row.top1, &row.top2, &row.top3}) {
+      EXPECT_GE(v->mean, 0.0);
+      EXPECT_LE(v->mean, 1.0);
+    }
+    EXPECT_LE(row.top1.mean, row.top2.mean);
+    EXPECT_LE(row.top2.mean, row.top3.mean);
+    EXPECT_GT(row.diversity.mean, 0.0);
+    EXPECT_GE(row.fid.mean, 0.0);
+  }
+  // A random model's motions are farther from the test set than a resample of the test set is.
+  EXPECT_GT(report.rows[1].fid.mean, report.rows[0].fid.mean);
+  EXPECT_TRUE(report.rows[1].has_mmodality);
+  EXPECT_FALSE(report.rows[0].has_mmodality);
+  ASSERT_EQ(report.edits.size(), 3u);
+  EXPECT_EQ(report.edits[0].task, "prefix");
+  EXPECT_EQ(report.edits[1].task, "in-between");
+  EXPECT_EQ(report.edits[2].task, "suffix");
+  for (const auto& e : report.edits) EXPECT_GT(e.seam_jerk_ratio.mean, 0.0);
+
+  const auto md = report.to_markdown();
+  EXPECT_NE(md.find("| Methods | R Precision Top 1↑ | Top 2↑ | Top 3↑ | FID↓ | MM Dist↓ | Diversity→ | MModality↑ |"),
+            std::string::npos);
+  EXPECT_NE(md.find("| Ground Truth | "), std::string::npos);
+  EXPECT_NE(md.find("±"), std::string::npos);
+  EXPECT_NE(md.find("| in-between | 25–75% |"), std::string::npos);
+  EXPECT_NE(md.find("Swap rate"), std::string::npos);
+  const auto json = nlohmann::json::parse(report.to_json());
+  EXPECT_EQ(json["rows"][0]["name"], "Ground Truth");
+  EXPECT_TRUE(json["rows"][1].contains("mmodality"));
+  EXPECT_EQ(json["editing"].size(), 3u);
+}
+
+TEST(Evaluation, SameSeedSameFigures) {
+  auto o = small_evaluation();
+  o.edit_clips = 0;
+  o.mm_texts = 0;
+  auto a = evaluate(o), b = evaluate(o);
+  EXPECT_EQ(a.rows[1].top3.mean, b.rows[1].top3.mean);
+  EXPECT_EQ(a.rows[1].fid.mean, b.rows[1].fid.mean);
+  EXPECT_EQ(a.rows[1].physics.jitter, b.rows[1].physics.jitter);
+  EXPECT_TRUE(a.edits.empty());
+  o.seed = 1;
+  EXPECT_NE(evaluate(o).rows[1].fid.mean, a.rows[1].fid.mean);
+}
+
+TEST(Evaluation, BadOptionsAreRefused) {
+  auto o = small_evaluation();
+  o.repetitions = 0;
+  test::expect_error<InvalidArgument>([&] { evaluate(o); }, {"repetitions", ">= 1"});
+  o = small_evaluation();
+  o.mm_generations = 65;
+  test::expect_error<InvalidArgument>([&] { evaluate(o); }, {"mm_generations", "<= 64"});
+  o = small_evaluation();
+  o.batch_size = 2;
+  test::expect_error<InvalidArgument>([&] { evaluate(o); }, {"batch_size"});
+  o = small_evaluation();
+  o.data = {};
+  test::expect_error<InvalidArgument>([&] { evaluate(o); }, {"data"});
+  o = small_evaluation();
+  o.evaluator = "/nonexistent/evaluator.ckpt";
+  EXPECT_THROW(evaluate(o), IoError);
+}
+
+}  // namespace
+}  // namespace hitmm

@@ -1,0 +1,11 @@
+# Tests of the eval layer (the evaluator, the metrics, physical metrics, `hitmm eval`).
+add_executable(hitmm_eval_tests
+  cpp/eval/test_metrics.cpp
+  cpp/eval/test_physical_metrics.cpp
+  cpp/eval/test_evaluator.cpp
+  cpp/eval/test_evaluation.cpp
+)
+target_link_libraries(hitmm_eval_tests PRIVATE hitmm_eval GTest::gtest_main)
+target_compile_definitions(hitmm_eval_tests PRIVATE HITMM_TEST_DATA_DIR="${HITMM_TEST_DATA_DIR}")
+target_precompile_headers(hitmm_eval_tests PRIVATE <torch/torch.h> <gtest/gtest.h>)
+gtest_discover_tests(hitmm_eval_tests DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "HITMM_NUM_THREADS=2")
