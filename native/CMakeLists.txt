@@ -81,8 +81,11 @@ add_library(hitmm_train STATIC
   train/train_data.cpp
   train/token_dataset.cpp
   train/generator_trainer.cpp
+  train/distributed.cpp
 )
 target_link_libraries(hitmm_train PUBLIC hitmm_data hitmm_sample PRIVATE nlohmann_json::nlohmann_json)
+# c10d's Gloo process group (libtorch's own distributed engine; Gloo's headers from libgloo-dev).
+set_source_files_properties(train/distributed.cpp PROPERTIES COMPILE_DEFINITIONS USE_C10D_GLOO SKIP_PRECOMPILE_HEADERS ON)
 target_precompile_headers(hitmm_train PRIVATE <torch/torch.h>)
 
 # eval: the evaluator, the metrics, `hitmm eval`, and the generation benchmark.

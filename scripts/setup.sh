@@ -13,7 +13,7 @@ step() { echo "hitmm setup: $*"; }
 
 packages=(
   build-essential cmake pkg-config
-  libtorch-dev libopenblas0-openmp
+  libtorch-dev libopenblas0-openmp libgloo-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   nlohmann-json3-dev libgtest-dev libgmock-dev libcli11-dev
   blender

@@ -10,6 +10,33 @@ namespace hitmm::cli {
 
 namespace {
 
+// --rank, --world-size, --master-addr, --master-port, --dist-timeout; unset flags come from the
+// torchrun environment variables (RANK, WORLD_SIZE, MASTER_ADDR, MASTER_PORT).
+struct DistFlags {
+  int64_t rank = -1, world_size = -1, master_port = -1;
+  double timeout = -1;
+  std::string master_addr;
+  DistOptions resolve() const {
+    auto d = DistOptions::from_environment();
+    if (rank >= 0) d.rank = rank;
+    if (world_size >= 0) d.world_size = world_size;
+    if (master_port >= 0) d.master_port = master_port;
+    if (timeout >= 0) d.timeout_seconds = timeout;
+    if (!master_addr.empty()) d.master_addr = master_addr;
+    return d;
+  }
+};
+
+std::shared_ptr<DistFlags> add_dist_flags(CLI::App& cmd) {
+  auto f = std::make_shared<DistFlags>();
+  cmd.add_option("--rank", f->rank, "this process's rank (default: $RANK, else 0)");
+  cmd.add_option("--world-size", f->world_size, "processes in the job (default: $WORLD_SIZE, else 1)");
+  cmd.add_option("--master-addr", f->master_addr, "rank 0's address (default: $MASTER_ADDR, else 127.0.0.1)");
+  cmd.add_option("--master-port", f->master_port, "rank 0's store port (default: $MASTER_PORT, else 29500)");
+  cmd.add_option("--dist-timeout", f->timeout, "seconds before a silent peer is an error (default 120)");
+  return f;
+}
+
 void add_tokenizer(CLI::App& train) {
   auto o = std::make_shared<TokenizerTrainOptions>();
   auto* cmd = train.add_subcommand("tokenizer", "the RVQ-VAE (stage 1) on single-person windows");
@@ -35,9 +62,12 @@ void add_tokenizer(CLI::App& train) {
   cmd->add_option("--max-minutes", o->max_minutes, "stop (with a checkpoint) after this wall time");
   cmd->add_flag("--resume", o->resume, "continue from <out>/tokenizer.state when it exists");
   cmd->add_flag("--quiet", o->quiet, "no progress bar");
-  cmd->callback([o] {
+  auto dist = add_dist_flags(*cmd);
+  cmd->callback([o, dist] {
     run_guarded("train tokenizer", [&] {
+      o->dist = dist->resolve();
       auto result = train_tokenizer(*o);
+      if (o->dist.rank != 0) return;
       std::cout << (result.finished ? "finished" : "stopped") << " at step " << result.steps_done
                 << " (" << result.windows_per_second << " windows/s)\n";
       for (const auto& e : result.evals) std::cout << e.summary() << "\n";
@@ -71,9 +101,13 @@ void add_generator_stage(CLI::App& train, GeneratorStage stage, const std::strin
   cmd->add_option("--note", o->recipe_note, "free text kept in the model's recipe");
   cmd->add_flag("--resume", o->resume, "continue from <model>/<stage>.state when it exists");
   cmd->add_flag("--quiet", o->quiet, "no progress bar");
-  cmd->callback([o] {
+  cmd->add_option("--text-config", o->text_config, "tmt: the built-in text encoder's config JSON (default sizes)");
+  auto dist = add_dist_flags(*cmd);
+  cmd->callback([o, dist] {
     run_guarded("train " + stage_name(o->stage), [&] {
+      o->dist = dist->resolve();
       auto r = train_generator_stage(*o);
+      if (o->dist.rank != 0) return;
       std::cout << (r.finished ? "finished" : "stopped") << " at step " << r.steps_done << " ("
                 << r.sequences_per_second << " sequences/s), loss " << r.last_loss << "\n";
     });

@@ -39,6 +39,11 @@ void check_batch_options(const BatchOptions& o) {
   if (o.batch_size < 1) throw InvalidArgument("batch_size must be >= 1");
   if (o.window < 1) throw InvalidArgument("window must be >= 1");
   if (o.augment.max_frames < 2) throw InvalidArgument("augment.max_frames must be >= 2");
+  const int64_t end = o.rows_end < 0 ? o.batch_size : o.rows_end;
+  if (o.rows_begin < 0 || o.rows_begin >= end || end > o.batch_size) {
+    throw InvalidArgument("rows [" + std::to_string(o.rows_begin) + ", " + std::to_string(end) +
+                          ") must lie within the batch [0, " + std::to_string(o.batch_size) + ")");
+  }
 }
 
 }  // namespace
@@ -82,8 +87,9 @@ WindowBatch make_window_batch(const InterHumanDataset& data, const Normalizer& n
                           " frames a window needs");
   }
   WindowBatch batch;
-  batch.windows = at::empty({options.batch_size, options.window, n_feature_dims});
-  for (int64_t i = 0; i < options.batch_size; ++i) {
+  const int64_t end = options.rows_end < 0 ? options.batch_size : options.rows_end;
+  batch.windows = at::empty({end - options.rows_begin, options.window, n_feature_dims});
+  for (int64_t i = options.rows_begin; i < end; ++i) {
     const int64_t position = index * options.batch_size + i;
     std::mt19937_64 rng(mix(mix(options.seed, 0x57494eull), static_cast<uint64_t>(position)));
     auto sample = make_pair_sample(data.clip(order_item(items, options.seed, position)), rng,
@@ -92,7 +98,7 @@ WindowBatch make_window_batch(const InterHumanDataset& data, const Normalizer& n
     const int64_t last_start = sample.features.size(1) - options.window;
     const int64_t start = std::uniform_int_distribution<int64_t>(0, last_start)(rng);
     auto window = sample.features[person].slice(0, start, start + options.window);  // [W, 262]
-    batch.windows[i].copy_(normalizer.normalize(to_space(window, options.space)));
+    batch.windows[i - options.rows_begin].copy_(normalizer.normalize(to_space(window, options.space)));
   }
   return batch;
 }

@@ -55,7 +55,12 @@ void QuantizerImpl::set_codebook(const torch::Tensor& codes) {
   initialized.fill_(1.0);
 }
 
-void QuantizerImpl::init_codebook(const torch::Tensor& x, const at::Generator& generator) {
+torch::Tensor QuantizerImpl::all_rows(const torch::Tensor& x) const {
+  return collectives_ ? collectives_->all_gather_rows(x) : x;
+}
+
+void QuantizerImpl::init_codebook(const torch::Tensor& local, const at::Generator& generator) {
+  const auto x = all_rows(local);  // [N, D] over every rank
   const int64_t n = x.size(0);
   torch::Tensor rows;
   if (n >= config_.n_codes) {
@@ -72,15 +77,22 @@ void QuantizerImpl::update_codebook(const torch::Tensor& x, const torch::Tensor&
   const double decay = config_.ema_decay;
   auto one_hot = torch::zeros({config_.n_codes, x.size(0)}, x.options());  // [K, N]
   one_hot.scatter_(0, indices.unsqueeze(0), 1.0);
-  code_sum.mul_(decay).add_(one_hot.mm(x), 1.0 - decay);     // [K, D]
-  code_count.mul_(decay).add_(one_hot.sum(1), 1.0 - decay);  // [K]
+  auto sums = one_hot.mm(x);      // [K, D]
+  auto counts = one_hot.sum(1);   // [K]
+  if (collectives_) {
+    collectives_->all_reduce_sum(sums);
+    collectives_->all_reduce_sum(counts);
+  }
+  code_sum.mul_(decay).add_(sums, 1.0 - decay);
+  code_count.mul_(decay).add_(counts, 1.0 - decay);
 
   auto dead = code_count.lt(config_.dead_code_threshold);  // [K] bool
   const int64_t n_dead = dead.sum().item<int64_t>();
-  if (n_dead > 0) {
+  if (n_dead > 0) {  // the same on every rank: the counts are global
+    const auto pool = all_rows(x);
     auto rows =
-        at::randint(x.size(0), {n_dead}, generator, torch::TensorOptions().dtype(torch::kLong));
-    code_sum.index_put_({dead}, x.index_select(0, rows));  // [n_dead, D]
+        at::randint(pool.size(0), {n_dead}, generator, torch::TensorOptions().dtype(torch::kLong));
+    code_sum.index_put_({dead}, pool.index_select(0, rows));  // [n_dead, D]
     code_count.masked_fill_(dead, 1.0);
   }
   codebook.copy_(code_sum / code_count.unsqueeze(1));

@@ -83,6 +83,16 @@ RvqVaeOutput RvqVaeImpl::forward(const torch::Tensor& features_in, const torch::
   auto valid = torch::arange(n, long_options).unsqueeze(0) < token_lengths.unsqueeze(1);   // [B, n]
   auto selected = valid.reshape({-1}).nonzero().squeeze(1);                                // [M]
   auto rvq = quantizer->forward(rows.index_select(0, selected), generator, n_active_layers);
+  WeightTotal total;
+  if (collectives_) {
+    total = [c = collectives_](const torch::Tensor& local) {
+      auto t = local.to(torch::kFloat).reshape({1}).clone();
+      c->all_reduce_sum(t);
+      return t[0];
+    };
+    auto m = torch::tensor(static_cast<float>(selected.size(0)));
+    rvq.commitment = rvq.commitment * (m / total(m));  // this rank's share of the mean over all rows
+  }
 
   auto quantized = torch::zeros({B * n, D}, rows.options()).index_copy(0, selected, rvq.quantized);
   auto tokens = torch::full({B * n, Q}, -1, long_options).index_copy_(0, selected, rvq.indices);
@@ -94,8 +104,13 @@ RvqVaeOutput RvqVaeImpl::forward(const torch::Tensor& features_in, const torch::
   out.n_active_layers = rvq.n_active_layers;
   auto frame_mask = torch::arange(T, long_options).unsqueeze(0) < lengths.unsqueeze(1);  // [B, T]
   out.losses = tokenizer_losses(out.reconstruction, features, rvq.commitment, mean, std,
-                                config_.loss, frame_mask);
+                                config_.loss, frame_mask, total);
   return out;
+}
+
+void RvqVaeImpl::set_collectives(std::shared_ptr<CodebookCollectives> collectives) {
+  collectives_ = collectives;
+  for (int64_t q = 0; q < n_layers(); ++q) quantizer->layer(q)->set_collectives(collectives);
 }
 
 torch::Tensor RvqVaeImpl::encode(const torch::Tensor& features_in,

@@ -14,8 +14,9 @@ namespace {
 constexpr int n_position_dims = 3 * n_joints;
 const std::vector<int64_t> foot_joints = {l_ankle, l_foot, r_ankle, r_foot};
 
-at::Tensor masked_mean(const at::Tensor& values, const at::Tensor& weights) {
-  return (values * weights).sum() / weights.sum().clamp_min(1.0);
+at::Tensor masked_mean(const at::Tensor& values, const at::Tensor& weights, const WeightTotal& total) {
+  auto denominator = total ? total(weights.sum().detach()) : weights.sum();
+  return (values * weights).sum() / denominator.clamp_min(1.0);
 }
 
 // [B, T, 262] normalised -> joint positions [B, T, 22, 3] in metres.
@@ -51,7 +52,7 @@ std::vector<std::pair<std::string, double>> TokenizerLosses::values() const {
 TokenizerLosses tokenizer_losses(const at::Tensor& prediction, const at::Tensor& target,
                                  const at::Tensor& commitment, const at::Tensor& mean,
                                  const at::Tensor& std, const LossConfig& weights,
-                                 const at::Tensor& frame_mask) {
+                                 const at::Tensor& frame_mask, const WeightTotal& total) {
   expect_shape(prediction, {-1, -1, n_feature_dims}, "prediction");
   expect_shape(target, {prediction.size(0), prediction.size(1), n_feature_dims}, "target");
   expect_shape(mean, {n_feature_dims}, "mean");
@@ -68,7 +69,7 @@ TokenizerLosses tokenizer_losses(const at::Tensor& prediction, const at::Tensor&
 
   TokenizerLosses out;
   auto rec = at::smooth_l1_loss(prediction, target, at::Reduction::None);  // [B, T, 262]
-  out.reconstruction = masked_mean(rec, m.expand_as(rec));
+  out.reconstruction = masked_mean(rec, m.expand_as(rec), total);
   out.commitment = commitment.reshape({});
 
   auto pred_pos = positions_of(prediction * std_f + mean_f);  // [B, T, 22, 3]
@@ -83,7 +84,7 @@ TokenizerLosses tokenizer_losses(const at::Tensor& prediction, const at::Tensor&
                     .unsqueeze(-1)
                     .unsqueeze(-1);  // [B, T-1, 1, 1]
     auto vel_err = (dp_pred - dp_gt).abs() / vel_std;
-    out.velocity = masked_mean(vel_err, pair.expand_as(vel_err));
+    out.velocity = masked_mean(vel_err, pair.expand_as(vel_err), total);
 
     auto feet = at::tensor(foot_joints, at::kLong);
     auto foot_speed = (dp_pred.index_select(2, feet).abs() / vel_std.index_select(0, feet));
@@ -92,7 +93,7 @@ TokenizerLosses tokenizer_losses(const at::Tensor& prediction, const at::Tensor&
                        .gt(0.5)
                        .to(options);                                    // [B, T-1, 4]
     auto where = (contact.unsqueeze(-1) * pair).expand_as(foot_speed);  // [B, T-1, 4, 3]
-    out.foot_contact = masked_mean(foot_speed, where);
+    out.foot_contact = masked_mean(foot_speed, where, total);
   } else {
     out.velocity = at::zeros({}, options);
     out.foot_contact = at::zeros({}, options);
@@ -100,7 +101,7 @@ TokenizerLosses tokenizer_losses(const at::Tensor& prediction, const at::Tensor&
 
   auto pos_scale = std_f.narrow(0, feature_block::positions, n_position_dims).mean();
   auto bone_err = (bone_lengths_of(pred_pos) - bone_lengths_of(gt_pos)).abs() / pos_scale;
-  out.bone_length = masked_mean(bone_err, m.expand_as(bone_err));  // [B, T, 21]
+  out.bone_length = masked_mean(bone_err, m.expand_as(bone_err), total);  // [B, T, 21]
 
   auto root_steps = [&](const at::Tensor& metric) {  // [B, T, 262] -> [B, T, 2] pelvis X/Z steps
     auto v = metric.narrow(-1, feature_block::velocities + 3 * pelvis, 3);
@@ -110,7 +111,7 @@ TokenizerLosses tokenizer_losses(const at::Tensor& prediction, const at::Tensor&
                    at::cumsum(root_steps(gt_metric), 1))
                       .abs() /
                   pos_scale;  // [B, T, 2]
-  out.trajectory = masked_mean(traj_err, m.expand_as(traj_err));
+  out.trajectory = masked_mean(traj_err, m.expand_as(traj_err), total);
 
   out.total = weights.reconstruction * out.reconstruction + weights.commitment * out.commitment +
               weights.velocity * out.velocity + weights.foot_contact * out.foot_contact +

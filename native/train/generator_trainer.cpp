@@ -35,10 +35,39 @@ namespace {
 
 using Losses = std::vector<std::pair<std::string, torch::Tensor>>;  // first = the total
 
+// This rank's rows of a global batch, and its share of a loss averaged over the whole batch.
+struct Rows {
+  Shard shard;
+  int64_t batch = 0;
+  std::shared_ptr<ProcessGroup> group;
+  bool whole() const { return shard.size() == batch; }
+  torch::Tensor operator()(const torch::Tensor& t) const { return whole() ? t : t.slice(0, shard.begin, shard.end); }
+  std::vector<std::string> operator()(const std::vector<std::string>& v) const {
+    return whole() ? v : std::vector<std::string>(v.begin() + shard.begin, v.begin() + shard.end);
+  }
+  MaskedInput operator()(const MaskedInput& m) const {
+    return whole() ? m
+                   : MaskedInput{(*this)(m.input), (*this)(m.selected), (*this)(m.replacement), (*this)(m.tau),
+                                 (*this)(m.n_masked)};
+  }
+  // local_mean * local_count / global_count: summed over the ranks, the whole batch's mean.
+  torch::Tensor share(const torch::Tensor& local_mean, const torch::Tensor& local_count,
+                      const torch::Tensor& global_count) const {
+    if (whole()) return local_mean;
+    return local_mean * (local_count.to(torch::kDouble) / global_count.to(torch::kDouble).clamp_min(1)).item<double>();
+  }
+  torch::Tensor global_sum(torch::Tensor local) const {  // a count summed over the ranks
+    if (whole()) return local;
+    auto t = local.to(torch::kFloat).reshape({1}).clone();
+    group->all_reduce_sum(t);
+    return t[0];
+  }
+};
+
 // What differs between stages: the modules trained, the loss of a batch, the files written.
 struct Stage {
   std::shared_ptr<torch::nn::Module> modules = std::make_shared<torch::nn::Module>();
-  std::function<Losses(const MotionTokenBatch&, at::Generator&)> loss;
+  std::function<Losses(const MotionTokenBatch&, at::Generator&, const Rows&)> loss;
   std::function<void(const std::string& metadata)> save;
   std::function<void(uint64_t)> reseed_dropout;
   std::string config_json;
@@ -89,6 +118,7 @@ Stage tmt_stage(const GeneratorTrainOptions& o, const TokenDataset& data, int64_
   Stage s;
   auto vocabulary = Vocabulary::build(data.all_captions());
   TextEncoderConfig text_config;
+  if (!o.text_config.empty()) text_config = TextEncoderConfig::from_json(read_file(o.text_config), o.text_config);
   text_config.vocab_size = vocabulary.size();
   auto text = std::make_shared<BuiltinTextEncoder>(vocabulary, text_config, o.seed);
   auto config = resolve<TmtConfig>(o.config);
@@ -102,17 +132,22 @@ Stage tmt_stage(const GeneratorTrainOptions& o, const TokenDataset& data, int64_
   s.config_json = Json{{"tmt", Json::parse(config.to_json())}, {"text", Json::parse(text_config.to_json())}}.dump();
   s.reseed_dropout = [tmt](uint64_t seed) mutable { tmt->set_dropout_seed(seed); };
   const bool unroll = o.step_unroll;
-  s.loss = [text, tmt, config, unroll](const MotionTokenBatch& b, at::Generator& gen) mutable {
-    auto base = b.tokens.select(2, 0);  // [B, 2n]
-    auto masked = mask_for_training(base, b.lengths, config.n_codes, gen);
-    auto drop = sample_cond_drop(base.size(0), config.cond_drop_prob, gen);
-    auto cond = text->encode(b.captions);  // [B, Dt], trained with the TMT
-    auto logits = tmt(masked.input, b.lengths, cond, drop, b.swap);  // [B, 2n, n_codes]
-    auto loss = masked_cross_entropy(logits, base, masked.selected);
+  s.loss = [text, tmt, config, unroll](const MotionTokenBatch& b, at::Generator& gen, const Rows& rows) mutable {
+    auto all_base = b.tokens.select(2, 0);  // [B, 2n]
+    auto all_masked = mask_for_training(all_base, b.lengths, config.n_codes, gen);  // drawn for the whole batch
+    auto drop = rows(sample_cond_drop(all_base.size(0), config.cond_drop_prob, gen));
+    auto masked = rows(all_masked);
+    auto base = rows(all_base), lengths = rows(b.lengths), swap = rows(b.swap);  // [B_r, ...]
+    auto cond = text->encode(rows(b.captions));  // [B_r, Dt], trained with the TMT
+    auto logits = tmt(masked.input, lengths, cond, drop, swap);  // [B_r, 2n, n_codes]
+    auto loss = rows.share(masked_cross_entropy(logits, base, masked.selected), masked.selected.sum(),
+                           all_masked.selected.sum());
     if (unroll) {
-      auto second = step_unroll(masked, logits.detach(), b.lengths, config.n_codes, 1.0 / 12.0);
-      auto logits2 = tmt(second.input, b.lengths, cond, drop, b.swap);
-      loss = 0.5 * (loss + masked_cross_entropy(logits2, base, second.selected));
+      auto second = step_unroll(masked, logits.detach(), lengths, config.n_codes, 1.0 / 12.0);
+      auto logits2 = tmt(second.input, lengths, cond, drop, swap);
+      auto count = second.selected.sum();
+      loss = 0.5 * (loss + rows.share(masked_cross_entropy(logits2, base, second.selected), count,
+                                      rows.global_sum(count)));
     }
     torch::NoGradGuard no_grad;
     auto right = logits.argmax(-1).eq(base) & masked.selected;
@@ -139,14 +174,15 @@ Stage trt_stage(const GeneratorTrainOptions& o, const std::shared_ptr<CondCache>
   s.modules->register_module("trt", trt.ptr());
   s.config_json = config.to_json();
   s.reseed_dropout = [trt](uint64_t seed) mutable { trt->set_dropout_seed(seed); };
-  s.loss = [conds, trt, config](const MotionTokenBatch& b, at::Generator& gen) mutable {
+  s.loss = [conds, trt, config](const MotionTokenBatch& b, at::Generator& gen, const Rows& rows) mutable {
     const int64_t B = b.tokens.size(0);
-    auto layer = trt->sample_layers(B, gen);
-    auto drop = sample_cond_drop(B, config.cond_drop_prob, gen);
-    auto logits = trt(b.tokens, layer, b.lengths, (*conds)(b.captions), drop, b.swap);
-    auto targets = residual_targets(b.tokens, layer, b.lengths);  // [B, 2n]
-    auto real = interleaved_real_mask(b.lengths, b.tokens.size(1));
-    auto loss = masked_cross_entropy(logits, targets, real);
+    auto layer = rows(trt->sample_layers(B, gen));  // drawn for the whole batch
+    auto drop = rows(sample_cond_drop(B, config.cond_drop_prob, gen));
+    auto tokens = rows(b.tokens), lengths = rows(b.lengths);  // [B_r, 2n, Q], [B_r]
+    auto logits = trt(tokens, layer, lengths, (*conds)(rows(b.captions)), drop, rows(b.swap));
+    auto targets = residual_targets(tokens, layer, lengths);  // [B_r, 2n]
+    auto real = interleaved_real_mask(lengths, tokens.size(1));
+    auto loss = rows.share(masked_cross_entropy(logits, targets, real), real.sum(), 2 * b.lengths.sum());
     torch::NoGradGuard no_grad;
     auto right = logits.argmax(-1).eq(targets) & real;
     auto accuracy = right.sum().to(torch::kFloat) / real.sum().clamp_min(1).to(torch::kFloat);
@@ -173,11 +209,12 @@ Stage length_stage(const GeneratorTrainOptions& o, const std::shared_ptr<CondCac
     length->set_dropout_seed(seed);
     placement->set_dropout_seed(seed + 1);
   };
-  s.loss = [conds, length, placement](const MotionTokenBatch& b, at::Generator&) mutable {
-    auto cond = (*conds)(b.captions);
-    auto length_loss = length->loss(cond, b.lengths);
-    auto placement_loss = placement->loss(cond, b.first, b.offset);
-    return Losses{{"total", length_loss + placement_loss}, {"length_ce", length_loss},
+  s.loss = [conds, length, placement](const MotionTokenBatch& b, at::Generator&, const Rows& rows) mutable {
+    auto cond = (*conds)(rows(b.captions));
+    auto length_loss = length->loss(cond, rows(b.lengths));
+    auto placement_loss = placement->loss(cond, rows(b.first), rows(b.offset));
+    auto n = torch::tensor(static_cast<double>(rows.shard.size())), all = torch::tensor(static_cast<double>(rows.batch));
+    return Losses{{"total", rows.share(length_loss + placement_loss, n, all)}, {"length_ce", length_loss},
                   {"placement_m", placement_loss}};
   };
   s.save = [length, placement, dir = o.model_dir](const std::string& metadata) {
@@ -238,11 +275,16 @@ void GeneratorTrainOptions::validate() const {
   if (max_frames < 9 || max_frames > 2001) throw InvalidArgument("--max-frames must be in [9, 2001]");
   if (crop_tokens < 0) throw InvalidArgument("--crop-tokens must be >= 0 (0 = whole clips)");
   LrSchedule{lr, warmup, steps}.validate();
+  dist.validate();
+  batch_shard(batch_size, dist);
 }
 
 GeneratorTrainResult train_generator_stage(const GeneratorTrainOptions& o) {
   o.validate();
   init_runtime();
+  const auto group = ProcessGroup::connect(o.dist);
+  const bool main_rank = group->is_main();
+  const Rows rows{batch_shard(o.batch_size, o.dist), o.batch_size, group};
   const std::string tokenizer_path = in_dir(o.model_dir, "tokenizer.ckpt");
   auto tokenizer = load_tokenizer(tokenizer_path);
   const int64_t ds = tokenizer.model->downsampling();
@@ -264,6 +306,7 @@ GeneratorTrainResult train_generator_stage(const GeneratorTrainOptions& o) {
   }
   torch::optim::AdamW optimizer(stage.modules->parameters(),
                                 torch::optim::AdamWOptions(o.lr).betas({0.9, 0.99}).weight_decay(o.weight_decay));
+  GradientReducer reducer(group, stage.modules->parameters());
   at::Generator generator = seeded_generator(o.seed);
   const std::string kind = "hitmm.train." + stage_name(o.stage);
   const std::string state_path = in_dir(o.model_dir, stage_name(o.stage) + ".state");
@@ -279,6 +322,7 @@ GeneratorTrainResult train_generator_stage(const GeneratorTrainOptions& o) {
     step = info.step;
   }
   auto save_state = [&] {
+    if (!main_rank) return;
     TrainingStateInfo info{kind, stage.config_json, "", Json{{"run", identity}}.dump(), step};
     save_training_state(state_path, info, *stage.modules, optimizer, generator);
   };
@@ -287,27 +331,31 @@ GeneratorTrainResult train_generator_stage(const GeneratorTrainOptions& o) {
   const int64_t last = o.stop_after >= 0 ? std::min(o.stop_after, o.steps) : o.steps;
   ProgressBar bar(stage_name(o.stage), step, o.steps, "sequences");
   std::deque<double> recent;
+  const bool show = main_rank && !o.quiet;
   stage.modules->train();
   while (step < last) {
-    if (o.max_minutes > 0 && bar.elapsed_seconds() > o.max_minutes * 60) break;
+    if (agreed_stop(*group, o.max_minutes > 0 && bar.elapsed_seconds() > o.max_minutes * 60)) break;
     auto batch = tokens.batch(o.batch_size, o.seed, step, o.stage == GeneratorStage::length ? 0 : o.crop_tokens);
     torch::manual_seed(step_seed(o.seed, step));  // the text encoder's dropout
     stage.reseed_dropout(step_seed(o.seed, step) + 7);
     set_learning_rate(optimizer, schedule.at(step));
-    auto losses = stage.loss(batch, generator);
+    auto losses = stage.loss(batch, generator, rows);
     optimizer.zero_grad();
+    reducer.arm();
     losses.front().second.backward();
+    reducer.finish();
     torch::nn::utils::clip_grad_norm_(stage.modules->parameters(), 1.0);
     optimizer.step();
     ++step;
     std::vector<std::pair<std::string, double>> values;
     for (const auto& [name, value] : losses) values.emplace_back(name, value.item<double>());
+    sum_over_ranks(*group, values, 1);  // the loss shares summed, the other figures averaged
     recent.push_back(values.front().second);
     if (recent.size() > 50) recent.pop_front();
-    if (!o.quiet) bar.update(step, o.batch_size, values);
+    if (show) bar.update(step, o.batch_size, values);
     if (step % o.checkpoint_every == 0) save_state();
   }
-  if (!o.quiet) bar.finish();
+  if (show) bar.finish();
   save_state();
   GeneratorTrainResult result;
   result.steps_done = step;
@@ -316,6 +364,7 @@ GeneratorTrainResult train_generator_stage(const GeneratorTrainOptions& o) {
   result.sequences_per_second = bar.items_per_second();
   result.last_loss = recent.empty() ? 0.0 : std::accumulate(recent.begin(), recent.end(), 0.0) / recent.size();
   stage.modules->eval();
+  if (!main_rank) return result;
   Json run = {{"run", identity}, {"steps_done", step}, {"finished", result.finished},
               {"seconds", result.seconds}, {"last_loss", result.last_loss}};
   stage.save(run.dump());

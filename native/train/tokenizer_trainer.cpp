@@ -36,6 +36,14 @@ nlohmann::json run_identity(const TokenizerTrainOptions& o) {
           {"weight_decay", o.weight_decay}, {"seed", o.seed}};
 }
 
+// The quantizers' view of the process group.
+struct GroupCollectives : CodebookCollectives {
+  explicit GroupCollectives(std::shared_ptr<ProcessGroup> g) : group(std::move(g)) {}
+  void all_reduce_sum(torch::Tensor& tensor) override { group->all_reduce_sum(tensor); }
+  torch::Tensor all_gather_rows(const torch::Tensor& rows) override { return group->all_gather_rows(rows); }
+  std::shared_ptr<ProcessGroup> group;
+};
+
 void write_evals(const std::string& path, const std::vector<TokenizerEval>& evals, int64_t step) {
   nlohmann::json j = {{"step", step}, {"evals", nlohmann::json::array()}};
   for (const auto& e : evals) j["evals"].push_back(nlohmann::json::parse(e.to_json()));
@@ -54,6 +62,8 @@ void TokenizerTrainOptions::validate() const {
     throw InvalidArgument("--eval-every and --checkpoint-every must be >= 1");
   }
   LrSchedule{lr, warmup, steps}.validate();
+  dist.validate();
+  batch_shard(batch_size, dist);
 }
 
 TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
@@ -61,7 +71,10 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
   init_runtime();
   const TokenizerConfig config = resolve_config(options.config);
   config.validate();
-  fs::create_directories(options.out_dir);
+  const auto group = ProcessGroup::connect(options.dist);
+  const bool main_rank = group->is_main();
+  const Shard shard = batch_shard(options.batch_size, options.dist);
+  if (main_rank) fs::create_directories(options.out_dir);
   const std::string state_path = (fs::path(options.out_dir) / "tokenizer.state").string();
   const std::string model_path = (fs::path(options.out_dir) / "tokenizer.ckpt").string();
   const std::string eval_path = (fs::path(options.out_dir) / "tokenizer_eval.json").string();
@@ -73,6 +86,8 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
 
   torch::manual_seed(options.seed);  // the initial weights come from libtorch's default generator
   RvqVae model(config);
+  if (options.dist.distributed()) model->set_collectives(std::make_shared<GroupCollectives>(group));
+  GradientReducer reducer(group, model->parameters());
   torch::optim::AdamW optimizer(model->parameters(), torch::optim::AdamWOptions(options.lr)
                                                          .betas({0.9, 0.99})
                                                          .weight_decay(options.weight_decay));
@@ -101,13 +116,17 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
   batches.window = options.window;
   batches.seed = options.seed;
   batches.space = FeatureSpace::root_relative;
+  batches.rows_begin = shard.begin;
+  batches.rows_end = shard.end;
   Prefetcher<WindowBatch> fetch(
       [&](int64_t k) { return make_window_batch(train, normalizer, batches, k); }, step);
   const LrSchedule schedule{options.lr, options.warmup, options.steps};
   const int64_t last = options.stop_after >= 0 ? std::min(options.stop_after, options.steps)
                                                : options.steps;
   ProgressBar bar("tokenizer", step, options.steps, "windows");
+  const bool show = main_rank && !options.quiet;
   auto save_state = [&] {
+    if (!main_rank) return;
     TrainingStateInfo info{state_kind, config.to_json(), normalizer.to_json(),
                            nlohmann::json{{"run", identity}}.dump(), step};
     save_training_state(state_path, info, *model, optimizer, generator);
@@ -121,26 +140,31 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
   model->train();
   TokenizerTrainResult result;
   while (step < last) {
-    if (options.max_minutes > 0 && bar.elapsed_seconds() > options.max_minutes * 60) break;
+    if (agreed_stop(*group, options.max_minutes > 0 && bar.elapsed_seconds() > options.max_minutes * 60)) break;
     WindowBatch batch = fetch.next();
     set_learning_rate(optimizer, schedule.at(step));
     auto out = model->forward(batch.windows, mean, std, generator);
     optimizer.zero_grad();
-    out.losses.total.backward();
+    reducer.arm();
+    out.losses.total.backward();  // this rank's share of the whole batch's loss
+    reducer.finish();              // the gradients summed over the ranks
     optimizer.step();
     ++step;
-    if (!options.quiet) bar.update(step, options.batch_size, out.losses.values());
+    auto values = out.losses.values();  // this rank's shares -> the whole batch's (every rank calls it)
+    sum_over_ranks(*group, values);
+    if (show) bar.update(step, options.batch_size, values);
     if (step % options.checkpoint_every == 0) save_state();
-    if (step % options.eval_every == 0 && step < options.steps) {
+    if (main_rank && step % options.eval_every == 0 && step < options.steps) {
       for (const auto& e : evaluate(options.eval_clips)) bar.note("eval @" + std::to_string(step) + " " + e.summary());
     }
   }
-  if (!options.quiet) bar.finish();
+  if (show) bar.finish();
   save_state();
   result.steps_done = step;
   result.finished = step >= options.steps;
   result.seconds = bar.elapsed_seconds();
   result.windows_per_second = bar.items_per_second();
+  if (!main_rank) return result;
   result.evals = evaluate(-1);
   write_evals(eval_path, result.evals, step);
   nlohmann::json metadata = {{"run", identity}, {"steps_done", step}, {"finished", result.finished},

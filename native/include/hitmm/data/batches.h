@@ -29,7 +29,7 @@ struct PairBatch {
 };
 
 struct WindowBatch {
-  at::Tensor windows;    // [B, window, 262] normalised single-person windows
+  at::Tensor windows;    // [rows, window, 262] normalised single-person windows (rows: see BatchOptions)
 };
 
 struct BatchOptions {
@@ -38,6 +38,10 @@ struct BatchOptions {
   uint64_t seed = 0;
   FeatureSpace space = FeatureSpace::absolute;  // the form normalised (the normaliser's own)
   AugmentOptions augment;
+  // WindowBatch: make only rows [rows_begin, rows_end) of the batch (a data-parallel rank's
+  // share); each row is the one the whole batch would hold. rows_end -1: batch_size.
+  int64_t rows_begin = 0;
+  int64_t rows_end = -1;
 };
 
 // Batch `index` of the seeded order: an epoch is a permutation of the clips seeded by

@@ -3,6 +3,7 @@
 // FormatError: a file's content is malformed (bindings: ValueError); the message names the file.
 // IoError: a file cannot be opened, read or written (bindings: RuntimeError).
 // Cancelled: a progress callback asked to stop (bindings: hitmm.Cancelled, a RuntimeError).
+// CommunicationError: a distributed training peer died, timed out or could not be reached.
 #pragma once
 #include <stdexcept>
 #include <string>
@@ -22,6 +23,9 @@ struct IoError : Error {
   using Error::Error;
 };
 struct Cancelled : Error {
+  using Error::Error;
+};
+struct CommunicationError : Error {
   using Error::Error;
 };
 

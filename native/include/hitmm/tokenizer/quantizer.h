@@ -13,12 +13,18 @@
 // The returned codes are those chosen before the update. Outside training it only looks up.
 // codebook, code_sum, code_count and initialized are registered buffers, changed only in place,
 // so a saved module resumes training exactly. All randomness comes from the generator passed in.
+//
+// Data-parallel training (train/distributed.h) gives each quantizer the ranks' collectives: the
+// EMA statistics (assigned row sums and counts) are then summed over the ranks, and the rows that
+// initialise the codebook or replace dead codes are drawn from every rank's rows, so all ranks
+// keep the codebook one process training on the whole batch would have.
 #pragma once
 #include <ATen/core/Generator.h>
 #include <torch/nn/module.h>
 #include <torch/nn/pimpl.h>
 
 #include <cstdint>
+#include <memory>
 
 #include "hitmm/tokenizer/tokenizer_config.h"
 
@@ -31,6 +37,13 @@ struct QuantizerStep {
   torch::Tensor codes;       // [N, code_dim] the chosen codes, no gradient
   torch::Tensor indices;     // [N] int64
   torch::Tensor commitment;  // scalar MSE(x, sg(codes)); gradient flows to x
+};
+
+// Collectives over the data-parallel ranks (every rank calls them in the same order).
+struct CodebookCollectives {
+  virtual ~CodebookCollectives() = default;
+  virtual void all_reduce_sum(torch::Tensor& tensor) = 0;                   // in place
+  virtual torch::Tensor all_gather_rows(const torch::Tensor& rows) = 0;     // rank order
 };
 
 class QuantizerImpl : public torch::nn::Module {
@@ -47,6 +60,8 @@ class QuantizerImpl : public torch::nn::Module {
   // marks it initialised (for tests and for seeding a codebook from elsewhere).
   void set_codebook(const torch::Tensor& codes);
   bool is_initialized() const;
+  // nullptr (the default): this process's rows are the whole batch.
+  void set_collectives(std::shared_ptr<CodebookCollectives> collectives) { collectives_ = std::move(collectives); }
   int64_t n_codes() const { return config_.n_codes; }
   int64_t code_dim() const { return config_.code_dim; }
 
@@ -61,7 +76,10 @@ class QuantizerImpl : public torch::nn::Module {
   void update_codebook(const torch::Tensor& x, const torch::Tensor& indices,
                        const at::Generator& generator);
 
+  torch::Tensor all_rows(const torch::Tensor& x) const;  // x, or every rank's x
+
   QuantizerConfig config_;
+  std::shared_ptr<CodebookCollectives> collectives_;
 };
 TORCH_MODULE(Quantizer);
 

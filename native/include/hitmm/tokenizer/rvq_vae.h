@@ -68,6 +68,11 @@ class RvqVaeImpl : public torch::nn::Module {
   int64_t n_codes() const { return config_.quantizer.n_codes; }
   int64_t token_length(int64_t n_frames) const;  // ceil(n_frames / downsampling())
 
+  // Data-parallel training (quantizer.h, tokenizer_losses.h): every quantizer layer keeps the
+  // codebook of the whole batch, and forward's losses are this rank's share of the whole batch's
+  // losses (summed over the ranks, they and their gradients are one process's). nullptr: off.
+  void set_collectives(std::shared_ptr<CodebookCollectives> collectives);
+
   Encoder encoder{nullptr};
   ResidualVq quantizer{nullptr};
   Decoder decoder{nullptr};
@@ -79,6 +84,7 @@ class RvqVaeImpl : public torch::nn::Module {
   torch::Tensor pad_sequences(const torch::Tensor& features, const torch::Tensor& lengths) const;
 
   TokenizerConfig config_;
+  std::shared_ptr<CodebookCollectives> collectives_;
 };
 TORCH_MODULE(RvqVae);
 

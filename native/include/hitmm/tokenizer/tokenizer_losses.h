@@ -17,9 +17,15 @@
 //                   channels are the only carrier of it). Mean over real frames and X/Z.
 //   total           sum of each term times its LossConfig weight.
 // Every term is an unweighted scalar; only total is weighted.
+//
+// Data-parallel training passes `total`, which turns a rank's sum of weights (frames, contact
+// entries) into the sum over every rank: each term is then this rank's share of the whole batch's
+// term, and the shares (and their gradients) summed over the ranks are what one process holding
+// the whole batch computes.
 #pragma once
 #include <ATen/core/Tensor.h>
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,9 +47,11 @@ struct TokenizerLosses {
   std::vector<std::pair<std::string, double>> values() const;
 };
 
+using WeightTotal = std::function<at::Tensor(const at::Tensor&)>;  // scalar -> scalar
+
 TokenizerLosses tokenizer_losses(const at::Tensor& prediction, const at::Tensor& target,
                                  const at::Tensor& commitment, const at::Tensor& mean,
                                  const at::Tensor& std, const LossConfig& weights,
-                                 const at::Tensor& frame_mask = {});
+                                 const at::Tensor& frame_mask = {}, const WeightTotal& total = {});
 
 }  // namespace hitmm

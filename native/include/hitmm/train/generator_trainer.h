@@ -9,10 +9,16 @@
 // Each keeps <stage>.state (weights, optimizer, step, generator; atomic) for exact resume: a run
 // stopped and resumed ends with the same weights as an uninterrupted one. When every stage file
 // is present, manifest.json is (re)written, so the folder is a loadable model.
+// Data-parallel (dist.world_size > 1): every rank draws the masks, layers and condition dropout of
+// the whole batch and runs its share of the rows; each rank's loss is its share of the batch's
+// loss, the gradients are summed; rank 0 alone writes files. A run may resume with another number
+// of ranks.
 #pragma once
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "hitmm/train/distributed.h"
 
 namespace hitmm {
 
@@ -41,6 +47,8 @@ struct GeneratorTrainOptions {
                                     // (tau + 1/12, one inference iteration); twice the cost
   int64_t crop_tokens = 40;         // tmt / trt: random windows of at most this many tokens per person
   std::string recipe_note;          // free text kept in the manifest's recipe
+  std::string text_config;          // tmt: a TextEncoderConfig JSON file (empty: the default sizes)
+  DistOptions dist;                 // data-parallel ranks (train/distributed.h); one process by default
 
   void validate() const;            // InvalidArgument naming the option
 };

@@ -7,11 +7,15 @@
 //   tokenizer_eval.json   the last evaluation (MPJPE, usage, perplexity per eval set)
 // A run stopped (stop_after, max_minutes, or killed) and resumed from its last state ends with the
 // same weights as an uninterrupted run with the same seed and options.
+// Data-parallel (dist.world_size > 1, train/distributed.h): every rank makes its share of each
+// batch, gradients and codebook statistics are summed over the ranks, rank 0 alone evaluates and
+// writes files; a run may resume with another number of ranks.
 #pragma once
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "hitmm/train/distributed.h"
 #include "hitmm/train/tokenizer_eval.h"
 
 namespace hitmm {
@@ -35,6 +39,7 @@ struct TokenizerTrainOptions {
   double max_minutes = -1;                 // stop (with a checkpoint) after this wall time
   bool resume = false;
   bool quiet = false;                      // no progress bar
+  DistOptions dist;                        // one process unless world_size > 1
   void validate() const;
 };
 
