@@ -1,6 +1,6 @@
 // bench/results/summary.md: one Markdown page of every benchmark result found in the results
-// folder (generate.json, train_tokenizer.json, train_tmt.json, blender_retarget.json, eval.md),
-// rewritten after each `hitmm bench` run and by `hitmm bench summary`.
+// folder (generate.json, train_tokenizer.json, train_tmt.json, distributed.json, blender_retarget.json,
+// eval.md), rewritten after each `hitmm bench` run and by `hitmm bench summary`.
 #include "bench_summary.h"
 
 #include <cstdio>
@@ -77,6 +77,19 @@ void training_section(const Json& doc, const std::string& title, const std::stri
   md << "\n";
 }
 
+void distributed_section(const Json& doc, std::ostringstream& md) {
+  md << "## Data-parallel training (`bash scripts/bench_distributed.sh`)\n\n" << doc.value("note", std::string())
+     << "; " << doc.value("steps", 0) << " steps.\n\n| Stage | 1 process | 2 processes | Scaling |\n|---|---|---|---|\n";
+  for (const auto& [key, label] : {std::pair<const char*, const char*>{"tokenizer_windows_per_second", "tokenizer (windows/s)"},
+                                   {"tmt_sequences_per_second", "TMT (sequences/s)"}}) {
+    if (!doc.contains(key)) continue;
+    const double one = doc[key].value("1", 0.0), two = doc[key].value("2", 0.0);
+    md << "| " << label << " | " << num(one, 1) << " | " << num(two, 1) << " | " << num(one > 0 ? two / one : 0.0, 2)
+       << "x |\n";
+  }
+  md << "\n";
+}
+
 void retarget_section(const Json& doc, std::ostringstream& md) {
   md << "## Blender retargeting (`bench/blender_retarget.py`)\n\n" << doc.value("what", std::string()) << "; median of "
      << doc.value("repeats", 0) << " repeats.\n\n| Method | Seconds | Keys |\n|---|---|---|\n";
@@ -99,6 +112,7 @@ std::string write_bench_summary(const std::string& results_dir) {
     training_section(doc, "Tokenizer training (`hitmm bench train-tokenizer`)", "Windows/s", md);
   if (read_json(dir / "train_tmt.json", doc))
     training_section(doc, "TMT training (`hitmm bench train-tmt`)", "Sequences/s", md);
+  if (read_json(dir / "distributed.json", doc)) distributed_section(doc, md);
   if (read_json(dir / "blender_retarget.json", doc)) retarget_section(doc, md);
   if (fs::exists(dir / "eval.md")) md << "## Quality (`hitmm eval`)\n\nSee [eval.md](eval.md).\n";
   const auto path = (dir / "summary.md").string();

@@ -11,6 +11,8 @@
 #include "hitmm/eval/evaluator.h"
 #include "hitmm/eval/evaluator_trainer.h"
 #include "hitmm/motion/errors.h"
+#include "hitmm/motion/features.h"
+#include "hitmm/tokenizer/motion_tokenizer.h"
 #include "hitmm/sample/model_dir.h"
 #include "hitmm/sample/pipeline.h"
 
@@ -99,6 +101,22 @@ struct Series {
   }
 };
 
+// A clip through the model's tokenizer and back (no generation): the ceiling the tokens set.
+// Graded like a generated interaction: decoded joints and rotations -> evaluator features.
+// Returns the evaluator features [T-1, 516] and the decoded joints [2, T, 22, 3].
+std::pair<at::Tensor, at::Tensor> reconstruct(const GeneratorModel& m, const at::Tensor& joints,
+                                              const at::Tensor& rotations) {
+  const auto pair = encode_pair(joints, rotations);
+  auto features = torch::stack({pair.person1, pair.person2});  // [2, T-1, 262] person 1's frame
+  RvqVae tokenizer = m.tokenizer;
+  const auto t = tokenize_motion(tokenizer, m.normalizer, features);
+  auto back = detokenize_motion(tokenizer, m.normalizer, t.tokens, t.starts).narrow(1, 0, features.size(1));
+  const auto a = decode_features(back[0]), b = decode_features(back[1]);
+  auto decoded_joints = torch::stack({a.positions, b.positions});      // [2, T, 22, 3]
+  auto decoded_rotations = torch::stack({a.rotations, b.rotations});   // [2, T, 22, 4]
+  return {evaluator_features(decoded_joints, decoded_rotations), decoded_joints};
+}
+
 at::Tensor bootstrap(const at::Tensor& x, std::mt19937_64& rng) {
   std::uniform_int_distribution<int64_t> pick(0, x.size(0) - 1);
   std::vector<int64_t> index(x.size(0));
@@ -165,15 +183,23 @@ EvaluationReport evaluate(const EvaluationOptions& o, const EvaluationLog& log) 
   report.repetitions = o.repetitions;
 
   std::mt19937_64 rng(o.seed);
-  MetricsRow gt_row{"Ground Truth"}, model_row{"hitmm"};
-  Series gt_series, model_series;
-  std::vector<PhysicalMetrics> gt_physics, model_physics;
-  for (size_t i : usable) gt_physics.push_back(measure_physics(clips.joints[i], pipeline.fps()));
+  MetricsRow gt_row{"Ground Truth"}, recon_row{"Tokenizer reconstruction"}, model_row{"hitmm"};
+  Series gt_series, recon_series, model_series;
+  std::vector<PhysicalMetrics> gt_physics, recon_physics, model_physics;
+  std::vector<at::Tensor> recon_features;
+  for (size_t i : usable) {
+    gt_physics.push_back(measure_physics(clips.joints[i], pipeline.fps()));
+    auto [features, joints] = reconstruct(pipeline.model(), clips.joints[i], clips.rotations[i]);
+    recon_features.push_back(features);
+    recon_physics.push_back(measure_physics(joints, pipeline.fps()));
+  }
+  const auto recon = evaluator->embed_motions(recon_features);  // [N, E]
 
   for (int64_t r = 0; r < o.repetitions; ++r) {
     Graded g = grade(text, gt, gt, o, rng);
     g.fid = fid(gt, bootstrap(gt, rng));
     gt_series.add(g);
+    recon_series.add(grade(text, recon, gt, o, rng));
 
     std::vector<at::Tensor> features;
     for (size_t k = 0; k < usable.size(); ++k) {
@@ -215,10 +241,12 @@ EvaluationReport evaluate(const EvaluationOptions& o, const EvaluationLog& log) 
         " generations");
   }
   gt_series.fill(gt_row);
+  recon_series.fill(recon_row);
   model_series.fill(model_row);
   gt_row.physics = mean_physics(gt_physics);
+  recon_row.physics = mean_physics(recon_physics);
   model_row.physics = mean_physics(model_physics);
-  report.rows = {gt_row, model_row};
+  report.rows = {gt_row, recon_row, model_row};
 
   std::vector<size_t> editable;
   for (size_t i : usable)

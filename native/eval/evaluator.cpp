@@ -103,7 +103,9 @@ torch::Tensor EvaluatorImpl::encode_motion(const torch::Tensor& features, const 
   auto steps = torch::div(torch::div(lengths + 1, 2, "floor") + 1, 2, "floor");  // ceil(ceil(l/2)/2)
   steps = steps.clamp(1, h.size(1));
   auto out = std::get<0>(motion_gru->forward(h));                            // [B, T/4, W]
-  return embed(motion_out->forward(last_valid(out, steps)));                 // [B, E]
+  auto valid = (torch::arange(out.size(1)).unsqueeze(0) < steps.unsqueeze(1)).unsqueeze(2).to(out.dtype());
+  auto pooled = (out * valid).sum(1) / steps.unsqueeze(1).to(out.dtype());   // [B, W] mean over valid steps
+  return embed(motion_out->forward(pooled));                                 // [B, E]
 }
 
 torch::Tensor EvaluatorImpl::encode_text(const std::vector<std::string>& captions) {

@@ -49,8 +49,10 @@ EvaluationOptions small_evaluation() {
 
 TEST(Evaluation, ReportsGroundTruthAndModelRowsWithIntervals) {
   const auto report = evaluate(small_evaluation());
-  ASSERT_EQ(report.rows.size(), 2u);
+  ASSERT_EQ(report.rows.size(), 3u);
   EXPECT_EQ(report.rows[0].name, "Ground Truth");
+  EXPECT_EQ(report.rows[1].name, "Tokenizer reconstruction");
+  EXPECT_EQ(report.rows[2].name, "hitmm");
   EXPECT_EQ(report.repetitions, 2);
   EXPECT_EQ(report.clips, 6);
   for (const auto& row : report.rows) {
@@ -64,9 +66,10 @@ TEST(Evaluation, ReportsGroundTruthAndModelRowsWithIntervals) {
     EXPECT_GE(row.fid.mean, 0.0);
   }
   // A random model's motions are farther from the test set than a resample of the test set is.
-  EXPECT_GT(report.rows[1].fid.mean, report.rows[0].fid.mean);
-  EXPECT_TRUE(report.rows[1].has_mmodality);
+  EXPECT_GT(report.rows[2].fid.mean, report.rows[0].fid.mean);
+  EXPECT_TRUE(report.rows[2].has_mmodality);
   EXPECT_FALSE(report.rows[0].has_mmodality);
+  EXPECT_FALSE(report.rows[1].has_mmodality);
   ASSERT_EQ(report.edits.size(), 3u);
   EXPECT_EQ(report.edits[0].task, "prefix");
   EXPECT_EQ(report.edits[1].task, "in-between");
@@ -82,7 +85,7 @@ TEST(Evaluation, ReportsGroundTruthAndModelRowsWithIntervals) {
   EXPECT_NE(md.find("Swap rate"), std::string::npos);
   const auto json = nlohmann::json::parse(report.to_json());
   EXPECT_EQ(json["rows"][0]["name"], "Ground Truth");
-  EXPECT_TRUE(json["rows"][1].contains("mmodality"));
+  EXPECT_TRUE(json["rows"][2].contains("mmodality"));
   EXPECT_EQ(json["editing"].size(), 3u);
 }
 
@@ -91,12 +94,13 @@ TEST(Evaluation, SameSeedSameFigures) {
   o.edit_clips = 0;
   o.mm_texts = 0;
   auto a = evaluate(o), b = evaluate(o);
-  EXPECT_EQ(a.rows[1].top3.mean, b.rows[1].top3.mean);
+  EXPECT_EQ(a.rows[2].top3.mean, b.rows[2].top3.mean);
+  EXPECT_EQ(a.rows[2].fid.mean, b.rows[2].fid.mean);
+  EXPECT_EQ(a.rows[2].physics.jitter, b.rows[2].physics.jitter);
   EXPECT_EQ(a.rows[1].fid.mean, b.rows[1].fid.mean);
-  EXPECT_EQ(a.rows[1].physics.jitter, b.rows[1].physics.jitter);
   EXPECT_TRUE(a.edits.empty());
   o.seed = 1;
-  EXPECT_NE(evaluate(o).rows[1].fid.mean, a.rows[1].fid.mean);
+  EXPECT_NE(evaluate(o).rows[2].fid.mean, a.rows[2].fid.mean);
 }
 
 TEST(Evaluation, BadOptionsAreRefused) {

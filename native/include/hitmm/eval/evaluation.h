@@ -10,6 +10,8 @@
 //   Ground truth: the same figures on the clips themselves (batches reshuffled per repetition);
 //     its FID is that of a bootstrap resample of the ground truth against the whole, i.e. the
 //     noise floor of the measure on a test set of this size.
+//   Tokenizer reconstruction: the clips through the model's tokenizer and back, no generation:
+//     the ceiling its tokens set for the generator (rows: ground truth, reconstruction, hitmm).
 //   MModality: mm_generations generations of each of the first mm_texts captions, made once; each
 //     repetition draws mm_pairs new pairs per caption.
 //   Editing: for the first edit_clips clips of at least 60 frames, the region (prefix = frames
@@ -74,7 +76,7 @@ struct EvaluationReport {
   int64_t clips = 0;
   int64_t batch_size = 0;
   int64_t repetitions = 0;
-  std::vector<MetricsRow> rows;     // ground truth first
+  std::vector<MetricsRow> rows;     // ground truth, tokenizer reconstruction, hitmm
   std::vector<EditRow> edits;
   double seconds = 0.0;
 

@@ -9,12 +9,14 @@
 //     --evaluator_features--> [T-1, 516]: each person's 262-d features in person 1's frame with
 //                             the 4 foot-contact dims dropped (258 + 258)
 //     --normalise (the evaluator's own statistics)--> conv k4 s2 (x2) [B, ceil(T'/4), W] --GRU-->
-//     the state at the last valid step [B, W] --linear--> [B, E] --L2 normalise, x6--> embedding
+//     the mean of its outputs over the valid steps [B, W] (every moment counts alike, so an edit
+//     of the end weighs as much as one of the start) --linear--> [B, E] --L2 normalise, x6--> embedding
 //   caption --Vocabulary--> ids [B, L] --embedding--> [B, L, We] --GRU--> last valid state
 //     --linear--> [B, E] --L2 normalise, x6--> embedding
 // Embeddings are L2-normalised and scaled by 6 (InterGen scales its embeddings by 6 before FID), so
 // distances lie in [0, 12]. Padding does not change an embedding: the motion's padding is zeros,
-// which is what the convolutions pad with, and both GRUs are read at the last valid step.
+// which is what the convolutions pad with, and both GRUs are read at valid steps only (the text GRU
+// at its last one).
 #pragma once
 #include <torch/nn/module.h>
 #include <torch/nn/modules/conv.h>
