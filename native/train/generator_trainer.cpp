@@ -352,7 +352,11 @@ GeneratorTrainResult train_generator_stage(const GeneratorTrainOptions& o) {
     sum_over_ranks(*group, values, 1);  // the loss shares summed, the other figures averaged
     recent.push_back(values.front().second);
     if (recent.size() > 50) recent.pop_front();
-    if (show) bar.update(step, o.batch_size, values);
+    if (show) {
+      bar.update(step, o.batch_size, values);
+    } else {
+      bar.count(o.batch_size);
+    }
     if (step % o.checkpoint_every == 0) save_state();
   }
   if (show) bar.finish();

@@ -152,7 +152,11 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
     ++step;
     auto values = out.losses.values();  // this rank's shares -> the whole batch's (every rank calls it)
     sum_over_ranks(*group, values);
-    if (show) bar.update(step, options.batch_size, values);
+    if (show) {
+      bar.update(step, options.batch_size, values);
+    } else {
+      bar.count(options.batch_size);
+    }
     if (step % options.checkpoint_every == 0) save_state();
     if (main_rank && step % options.eval_every == 0 && step < options.steps) {
       for (const auto& e : evaluate(options.eval_clips)) bar.note("eval @" + std::to_string(step) + " " + e.summary());

@@ -16,6 +16,8 @@ class ProgressBar {
   ProgressBar(std::string label, int64_t first, int64_t total, std::string unit, int64_t log_every = 50);
   // After finishing step `step` (1-based count of steps done), having processed `items` items.
   void update(int64_t step, int64_t items, const std::vector<std::pair<std::string, double>>& values);
+  // Counts items for items_per_second() without drawing (a quiet run, or a rank other than 0).
+  void count(int64_t items) { items_ += items; }
   // A message on its own line (the bar is redrawn after it).
   void note(const std::string& message);
   void finish();
