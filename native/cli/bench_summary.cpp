@@ -47,9 +47,9 @@ std::string machine_line(const Json& doc) {
 
 void generate_section(const Json& doc, std::ostringstream& md) {
   md << "## Generation (`hitmm bench generate`)\n\n" << machine_line(doc);
-  md << "| Model | Frames | AITS (s) | text | TMT | TRT | decode | Cold start (s) | Peak RSS (MB) | TMT GFLOP/s "
-        "(est.) | matmul GFLOP/s | Interactions/s at 1 / 4 / 16 variations |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| Model | Frames | AITS (s) | text | TMT | TRT | decode | joints | Cold start (s) | Peak RSS (MB) | "
+        "TMT GFLOP/s (est.) | matmul GFLOP/s | Interactions/s at 1 / 4 / 16 variations |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : doc["results"]) {
     const auto& s = r["stage_seconds"];
     const auto& ips = r["interactions_per_second_by_variations"];
@@ -57,7 +57,8 @@ void generate_section(const Json& doc, std::ostringstream& md) {
     md << "| " << r.value("model", std::string("?")) << " | " << r.value("frames", 0) << " | "
        << num(r["aits_seconds"].get<double>()) << " | " << num(s.value("text", 0.0)) << " | "
        << num(s.value("tmt", 0.0)) << " | " << num(s.value("trt", 0.0)) << " | " << num(s.value("decode", 0.0))
-       << " | " << num(r["cold_start_seconds"].get<double>(), 2) << " | " << num(r["peak_rss_mb"].get<double>(), 0)
+       << " | " << (s.contains("joints") ? num(s["joints"].get<double>()) : std::string("-")) << " | "
+       << num(r["cold_start_seconds"].get<double>(), 2) << " | " << num(r["peak_rss_mb"].get<double>(), 0)
        << " | " << num(r["tmt_gflops_estimated"].get<double>(), 1) << " | "
        << num(r["matmul_gflops"].get<double>(), 1) << " | " << rate("1") << " / " << rate("4") << " / "
        << rate("16") << " |\n";

@@ -146,6 +146,7 @@ GenerateResult Pipeline::generate(const GenerateOptions& o, const ProgressCallba
   auto offset = placement->forward(cond, local.select(2, 0));          // [V, 2]
   auto starts = at::stack({at::zeros_like(offset), offset}, 1);        // [V, 2, 2]
   auto absolute = from_root_relative(m.normalizer.denormalize(local), starts);  // [V, 2, 4n, 262]
+  report(0.97, "joints");
   for (int64_t v = 0; v < V; ++v) {
     const int64_t F = frames > 0 ? frames - 1 : ds * lengths[v].item<int64_t>();
     auto joints = joints_of(absolute[v].narrow(1, 0, F));             // [2, F + 1, 22, 3]
@@ -205,6 +206,7 @@ GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
   report(0.95, "decode");
   auto local = decode_pairs(tokenizer, tokens, lengths);                                    // [1, 2, 4n, 262]
   auto absolute = from_root_relative(m.normalizer.denormalize(local), coded.starts.unsqueeze(0));
+  report(0.97, "joints");
   auto decoded = from_canonical(joints_of(absolute[0].narrow(1, 0, T - 1)), pair.frame);   // [2, T, 22, 3]
 
   Interaction out;

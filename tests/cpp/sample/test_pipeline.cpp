@@ -90,6 +90,11 @@ TEST(Pipeline, ProgressIsReportedAndCanCancel) {
   EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
   EXPECT_EQ(fractions.back(), 1.0);
   EXPECT_NE(std::find(stages.begin(), stages.end(), "tmt"), stages.end());
+  // The stages in order, each once or more: what `hitmm bench generate` times.
+  std::vector<std::string> order;
+  for (const auto& s : stages)
+    if (order.empty() || order.back() != s) order.push_back(s);
+  EXPECT_EQ(order, (std::vector<std::string>{"text", "tmt", "trt", "decode", "joints", "done"}));
   EXPECT_THROW(tiny().generate(prompt(21), [](double f, const std::string&) { return f < 0.5; }), Cancelled);
 }
 

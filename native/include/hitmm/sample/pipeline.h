@@ -30,7 +30,8 @@ namespace hitmm {
 constexpr int64_t edit_crossfade_frames = 8;
 constexpr int64_t max_variations = 64;
 
-// (fraction done in [0, 1], stage: "text", "length", "tmt", "trt", "decode") -> keep going?
+// (fraction done in [0, 1], stage: "text", "length", "tmt", "trt", "decode" (RVQ decoder and
+// placement), "joints" (features -> joints, rotations, contacts), "done") -> keep going?
 using ProgressCallback = std::function<bool(double, const std::string&)>;
 
 struct GenerateOptions {
