@@ -248,14 +248,17 @@ EvaluationReport evaluate(const EvaluationOptions& o, const EvaluationLog& log) 
   model_row.physics = mean_physics(model_physics);
   report.rows = {gt_row, recon_row, model_row};
 
-  std::vector<size_t> editable;
-  for (size_t i : usable)
-    if (static_cast<int64_t>(editable.size()) < o.edit_clips && clips.frames[i] >= min_edit_frames)
-      editable.push_back(i);
+  std::vector<size_t> editable;      // clip indices
+  std::vector<int64_t> rows;         // their rows among the usable clips (of text)
+  std::vector<Interaction> sources;  // the clips as the Pipeline edits them, made once
+  for (size_t k = 0; k < usable.size() && static_cast<int64_t>(editable.size()) < o.edit_clips; ++k) {
+    const size_t i = usable[k];
+    if (clips.frames[i] < min_edit_frames) continue;
+    editable.push_back(i);
+    rows.push_back(static_cast<int64_t>(k));
+    sources.push_back(Interaction::from_joints(clips.joints[i], clips.captions[i], -1, pipeline.fps()));
+  }
   if (editable.size() >= 3) {
-    std::vector<at::Tensor> edit_text_rows, edit_gt_rows;
-    std::vector<int64_t> rows;
-    for (size_t e : editable) rows.push_back(static_cast<int64_t>(std::find(usable.begin(), usable.end(), e) - usable.begin()));
     const auto index = torch::tensor(rows);
     const auto edit_text = text.index_select(0, index);  // [N_edit, E]
     for (const auto& task : edit_tasks) {
@@ -268,16 +271,16 @@ EvaluationReport evaluate(const EvaluationOptions& o, const EvaluationLog& log) 
       std::vector<double> gt_seams;
       for (int64_t r = 0; r < o.edit_repetitions; ++r) {
         std::vector<at::Tensor> features;
-        for (size_t i : editable) {
+        for (size_t e = 0; e < editable.size(); ++e) {
+          const size_t i = editable[e];
           const int64_t t = clips.frames[i];
-          const auto source = Interaction::from_joints(clips.joints[i], clips.captions[i], -1, pipeline.fps());
           EditOptions eo;
           eo.text = clips.captions[i];
           eo.start = static_cast<int64_t>(std::llround(task.from * t));
           eo.end = static_cast<int64_t>(std::llround(task.to * t));
           eo.seed = clip_seed(o.seed + 2, r, i);
           eo.sampling = o.sampling;
-          const auto edited = pipeline.edit(source, eo).interactions.front();
+          const auto edited = pipeline.edit(sources[e], eo).interactions.front();
           features.push_back(evaluator_features(edited.joints, edited.rotations));
           series.seam.push_back(seam_ratio(edited.joints, eo.start, eo.end));
           if (r == 0) gt_seams.push_back(seam_ratio(clips.joints[i], eo.start, eo.end));

@@ -11,14 +11,6 @@ import pytest
 RESULTS = os.path.join(os.path.dirname(__file__), "..", "..", "bench", "results")
 
 
-@pytest.fixture(scope="module")
-def cli():
-    path = os.environ.get("HITMM_CLI")
-    if not path:
-        pytest.skip("HITMM_CLI is not set (run through ctest)")
-    return path
-
-
 def run(cli, *args):
     # Passive OpenMP waiting: ctest runs other test processes beside this one.
     env = dict(os.environ, OMP_WAIT_POLICY="PASSIVE")

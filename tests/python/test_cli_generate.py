@@ -1,20 +1,10 @@
 """hitmm generate / edit from the command line, on the bundled default model (run through ctest,
 which sets HITMM_CLI)."""
-import os
 import subprocess
 
 import numpy as np
-import pytest
 
 import hitmm
-
-
-@pytest.fixture(scope="module")
-def cli():
-    path = os.environ.get("HITMM_CLI")
-    if not path:
-        pytest.skip("HITMM_CLI is not set (run through ctest)")
-    return path
 
 
 def run(cli, *args):

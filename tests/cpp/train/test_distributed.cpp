@@ -14,7 +14,6 @@
 #include "hitmm/model/stage_files.h"
 #include "hitmm/motion/atomic_file.h"
 #include "hitmm/motion/errors.h"
-#include "hitmm/sample/random_model.h"
 #include "hitmm/text/builtin_text_encoder.h"
 #include "hitmm/tokenizer/tokenizer_checkpoint.h"
 #include "hitmm/train/distributed.h"
@@ -110,19 +109,6 @@ TEST(Distributed, CollectivesAndGradientReducerMatchTheWholeBatch) {
   }
 }
 
-std::string tiny_tokenizer_config() {
-  const std::string path = temp_path("dist_tokenizer") + ".json";
-  TokenizerConfig c = TokenizerConfig::default_config();
-  c.name = "tiny";
-  c.conv.width = 32;
-  c.conv.depth = 1;
-  c.quantizer.n_layers = 3;
-  c.quantizer.n_codes = 32;
-  c.quantizer.code_dim = 16;
-  write_file_atomic(path, c.to_json());
-  return path;
-}
-
 // Runs `hitmm <args>` as world_size ranks on loopback; every rank must exit 0 within 120 s.
 void run_ranks(const std::vector<std::string>& args, int world_size, int port, const std::string& tag) {
   std::vector<pid_t> pids;
@@ -140,7 +126,7 @@ void run_ranks(const std::vector<std::string>& args, int world_size, int port, c
 }
 
 std::vector<std::string> tokenizer_args(const std::string& out, int64_t steps) {
-  return {"train", "tokenizer", "--config", tiny_tokenizer_config(), "--data", test::tiny_dataset(), "--out", out,
+  return {"train", "tokenizer", "--config", test::tiny_tokenizer_config(), "--data", test::tiny_dataset(), "--out", out,
           "--steps", std::to_string(steps), "--batch", "8", "--window", "16", "--warmup", "2", "--lr", "1e-3",
           "--eval-every", "100", "--checkpoint-every", "2", "--seed", "5", "--quiet"};
 }
@@ -184,28 +170,12 @@ TEST(Distributed, TokenizerResumesWithAnotherNumberOfRanks) {
   expect_close_tokenizers(one, split);
 }
 
-std::string tokenizer_only_model(const std::string& name) {
-  const auto dir = temp_path(name);
-  fs::remove_all(dir);
-  RandomModelSpec spec;
-  spec.tokenizer.conv.width = 16;
-  spec.tokenizer.conv.depth = 1;
-  spec.tokenizer.quantizer.n_layers = 3;
-  spec.tokenizer.quantizer.n_codes = 32;
-  spec.tokenizer.quantizer.code_dim = 16;
-  write_random_model(dir, spec);
-  for (const char* f : {"text_encoder.pt", "tmt.ckpt", "trt.ckpt", "length.ckpt", "placement.ckpt", "manifest.json"}) {
-    fs::remove(fs::path(dir) / f);
-  }
-  return dir;
-}
-
 TEST(Distributed, TmtTwoProcessesFollowOneProcess) {
   // Without dropout the trajectories agree step by step (dropout draws per rank).
   const auto tmt_config = temp_path("dist_tmt") + ".json", text_config = temp_path("dist_text") + ".json";
   write_file_atomic(tmt_config, R"({"name": "tiny", "latent": 32, "layers": 1, "heads": 2, "ff": 64, "dropout": 0.0})");
   write_file_atomic(text_config, R"({"width": 32, "n_layers": 1, "n_heads": 2, "ffn_width": 64, "dropout": 0.0})");
-  const auto one = tokenizer_only_model("tmt_one"), two = tokenizer_only_model("tmt_two");
+  const auto one = test::tokenizer_only_model("tmt_one"), two = test::tokenizer_only_model("tmt_two");
   auto args = [&](const std::string& dir) {
     return std::vector<std::string>{"train", "tmt", "--config", tmt_config, "--text-config", text_config, "--data",
                                     test::tiny_dataset(), "--model", dir, "--steps", "5", "--batch", "4", "--warmup",

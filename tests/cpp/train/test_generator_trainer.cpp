@@ -25,23 +25,6 @@ std::string tiny_transformer_config() {
   return path;
 }
 
-// A model folder holding only a (random, tiny) tokenizer.
-std::string tokenizer_only(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / (name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  RandomModelSpec spec;
-  spec.tokenizer.conv.width = 16;
-  spec.tokenizer.conv.depth = 1;
-  spec.tokenizer.quantizer.n_layers = 3;
-  spec.tokenizer.quantizer.n_codes = 32;
-  spec.tokenizer.quantizer.code_dim = 16;
-  write_random_model(dir.string(), spec);
-  for (const char* f : {"text_encoder.pt", "tmt.ckpt", "trt.ckpt", "length.ckpt", "placement.ckpt", "manifest.json"}) {
-    fs::remove(dir / f);
-  }
-  return dir.string();
-}
-
 GeneratorTrainOptions options(GeneratorStage stage, const std::string& dir) {
   GeneratorTrainOptions o;
   o.stage = stage;
@@ -64,7 +47,7 @@ void expect_same_weights(const torch::nn::Module& a, const torch::nn::Module& b,
 }
 
 TEST(GeneratorTrainer, EveryStageResumesExactlyAndTheFolderLoads) {
-  const auto whole = tokenizer_only("gen_whole"), split = tokenizer_only("gen_split");
+  const auto whole = test::tokenizer_only_model("gen_whole"), split = test::tokenizer_only_model("gen_split");
   for (auto stage : {GeneratorStage::tmt, GeneratorStage::trt, GeneratorStage::length}) {
     auto r = train_generator_stage(options(stage, whole));
     EXPECT_TRUE(r.finished);
@@ -91,7 +74,7 @@ TEST(GeneratorTrainer, EveryStageResumesExactlyAndTheFolderLoads) {
 }
 
 TEST(GeneratorTrainer, ResumingWithOtherOptionsOrWithoutATokenizerIsRefused) {
-  const auto dir = tokenizer_only("gen_refuse");
+  const auto dir = test::tokenizer_only_model("gen_refuse");
   auto first = options(GeneratorStage::tmt, dir);
   first.stop_after = 2;
   train_generator_stage(first);

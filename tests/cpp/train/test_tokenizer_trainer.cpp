@@ -19,22 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string tiny_config() {
-  const std::string path = ::testing::TempDir() + "/tiny_tokenizer.json";
-  TokenizerConfig c = TokenizerConfig::default_config();
-  c.name = "tiny";
-  c.conv.width = 32;
-  c.conv.depth = 1;
-  c.quantizer.n_layers = 3;
-  c.quantizer.n_codes = 32;
-  c.quantizer.code_dim = 16;
-  write_file_atomic(path, c.to_json());
-  return path;
-}
-
 TokenizerTrainOptions tiny_options(const std::string& out) {
   TokenizerTrainOptions o;
-  o.config = tiny_config();
+  o.config = test::tiny_tokenizer_config();
   o.data = {test::tiny_dataset()};
   o.out_dir = (fs::path(::testing::TempDir()) / out).string();
   fs::remove_all(o.out_dir);

@@ -1,6 +1,9 @@
-// A tiny InterHuman-format dataset for the trainers' tests: 5 training clips and 1 test clip of
-// smooth random two-person motion, written once per test process.
+// Shared by the trainers' tests: a tiny InterHuman-format dataset (5 training clips and 1 test
+// clip of smooth random two-person motion, written once per test process), a tiny tokenizer
+// config file, and a model folder holding only a tiny random tokenizer.
 #pragma once
+#include <unistd.h>
+
 #include <filesystem>
 #include <string>
 
@@ -9,6 +12,8 @@
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/motion/atomic_file.h"
 #include "hitmm/motion/interaction.h"
+#include "hitmm/sample/random_model.h"
+#include "hitmm/tokenizer/tokenizer_config.h"
 #include "../test_support.h"
 
 namespace hitmm::test {
@@ -27,6 +32,38 @@ inline std::string tiny_dataset() {
   write_file_atomic((root / "val.txt").string(), "");
   write_file_atomic((root / "test.txt").string(), test);
   return root.string();
+}
+
+// A tiny tokenizer config (3 layers of 32 codes x 16 dims, width 32) as a JSON file.
+inline std::string tiny_tokenizer_config() {
+  const std::string path = ::testing::TempDir() + "/tiny_tokenizer_" + std::to_string(::getpid()) + ".json";
+  TokenizerConfig c = TokenizerConfig::default_config();
+  c.name = "tiny";
+  c.conv.width = 32;
+  c.conv.depth = 1;
+  c.quantizer.n_layers = 3;
+  c.quantizer.n_codes = 32;
+  c.quantizer.code_dim = 16;
+  write_file_atomic(path, c.to_json());
+  return path;
+}
+
+// A model folder holding only a (random, tiny) tokenizer, for the generator stages' trainers.
+inline std::string tokenizer_only_model(const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / (name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  RandomModelSpec spec;
+  spec.tokenizer.conv.width = 16;
+  spec.tokenizer.conv.depth = 1;
+  spec.tokenizer.quantizer.n_layers = 3;
+  spec.tokenizer.quantizer.n_codes = 32;
+  spec.tokenizer.quantizer.code_dim = 16;
+  write_random_model(dir.string(), spec);
+  for (const char* f : {"text_encoder.pt", "tmt.ckpt", "trt.ckpt", "length.ckpt", "placement.ckpt", "manifest.json"}) {
+    fs::remove(dir / f);
+  }
+  return dir.string();
 }
 
 }  // namespace hitmm::test
