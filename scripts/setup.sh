@@ -17,6 +17,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   nlohmann-json3-dev libgtest-dev libgmock-dev libcli11-dev
   blender
+  xvfb xauth  # the Blender GUI tests (tests/blender/run_gui_tests.py) run Blender's window under xvfb-run
 )
 
 as_root() {

@@ -42,6 +42,19 @@ if(HITMM_BUILD_PYTHON)
               --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_tests.py)
     set_tests_properties(blender_tests PROPERTIES
       ENVIRONMENT "PYTHONPATH=${HITMM_PYTHON_DIR};HITMM_TEST_DATA_DIR=${HITMM_TEST_DATA_DIR}")
+    # The add-on in a real window (its threaded, modal Generate; undo): needs an X server, Xvfb.
+    find_program(XVFB_RUN_EXECUTABLE xvfb-run)
+    if(XVFB_RUN_EXECUTABLE)
+      add_test(NAME blender_gui_tests
+        COMMAND ${XVFB_RUN_EXECUTABLE} -a -s "-screen 0 1024x768x24"
+                ${BLENDER_EXECUTABLE} --factory-startup --window-geometry 0 0 800 600 --enable-event-simulate
+                --python-exit-code 1 --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_gui_tests.py)
+      set_tests_properties(blender_gui_tests PROPERTIES
+        ENVIRONMENT "PYTHONPATH=${HITMM_PYTHON_DIR};HITMM_TEST_DATA_DIR=${HITMM_TEST_DATA_DIR}"
+        TIMEOUT 300)
+    else()
+      message(WARNING "xvfb-run not found (Debian packages xvfb, xauth): the Blender GUI tests are not registered")
+    endif()
   else()
     message(WARNING "blender not found: the headless Blender tests are not registered")
   endif()

@@ -61,9 +61,10 @@ def read_channel(action, bone, prop, width, frames):
     return np.array([[c.evaluate(f) for c in curves] for f in frames])
 
 
-def set_ik_fk(obj, holders, value=1.0):
-    """Sets Rigify's IK_FK switch on the given pose bones that carry it (1.0 = FK)."""
-    for name in holders:
-        pb = obj.pose.bones.get(name)
-        if pb is not None and "IK_FK" in pb.keys():
-            pb["IK_FK"] = value
+def set_switches(obj, switches):
+    """Sets each custom property named in switches ({name: value}) on every pose bone of obj
+    that carries it (Rigify's IK_FK, FK_limb_follow, neck_follow, head_follow)."""
+    for pb in obj.pose.bones:
+        for name, value in switches.items():
+            if name in pb.keys():
+                pb[name] = value

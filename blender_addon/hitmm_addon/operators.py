@@ -41,7 +41,7 @@ class _ModelJob:
         if native.load() is None:
             cls.poll_message_set(native.problem or "hitmm is not available")
             return False
-        if context.scene.hitmm.running:
+        if running_job is not None:
             cls.poll_message_set("HiTMM is already running")
             return False
         return True
@@ -58,7 +58,7 @@ class _ModelJob:
             return self._conclude(context, job.run())
         running_job = self._job = job.start()
         s = context.scene.hitmm
-        s.running, s.status = True, f"{self.verb}…"
+        s.status = f"{self.verb}…"
         wm = context.window_manager
         wm.progress_begin(0, 100)
         self._timer = wm.event_timer_add(0.1, window=context.window)
@@ -89,7 +89,11 @@ class _ModelJob:
             context.window_manager.progress_end()
             self._timer = None
         running_job = None
-        context.scene.hitmm.running = False
+
+    def cancel(self, context):
+        """Blender ends the run (the window closes, another file is opened): stop the worker."""
+        self._job.cancel()
+        self._stop(context)
 
     def _conclude(self, context, job):
         self._stop(context)

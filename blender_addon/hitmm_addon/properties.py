@@ -17,6 +17,20 @@ def _show_active_take(self, context):
     scene_takes.show_take(context.scene, self.takes[self.active_take])
 
 
+def _running_job():
+    from . import operators
+    return operators.running_job
+
+
+def _running(self):
+    return _running_job() is not None
+
+
+def _progress(self):
+    job = _running_job()
+    return 100.0 * job.fraction if job is not None else 0.0
+
+
 PRESET_ITEMS = [("AUTO", "Automatic", "The preset whose names match most bones")] + [
     (key, label, f"{label} bone names") for key, label in bone_names.PRESET_LABELS.items()]
 
@@ -77,7 +91,11 @@ class HITMM_PG_scene(bpy.types.PropertyGroup):
         ('PREVIEW', "Preview range", "The scene's preview range"),
         ('MARKERS', "Markers", "Between two markers (the two selected ones, or the only two)")])
     status: StringProperty(name="Status", options={'SKIP_SAVE'})
-    running: BoolProperty(options={'SKIP_SAVE'})
+    # Read from the running job, never stored: a stored flag comes back with any undo step or file
+    # saved during a run and would then block Generate for good.
+    progress: FloatProperty(name="Progress", subtype='PERCENTAGE', min=0.0, max=100.0, precision=0,
+                            get=_progress, description="How far the running model call is")
+    running: BoolProperty(name="Running", get=_running, description="A model call is running")
 
 
 classes = (HITMM_PG_bone_map, HITMM_PG_take, HITMM_PG_scene)

@@ -53,20 +53,45 @@ def check_armature(obj, label):
     return mapping
 
 
+def _copied_bone(obj, bone):
+    """The bone that `bone` copies whole, or None: its only active constraint is a full
+    world-space Copy Transforms of a bone of obj with the same rest matrix (Rigify's ORG-shoulder
+    copying the shoulder control), so it moves exactly as a child of that bone would."""
+    active = [c for c in obj.pose.bones[bone.name].constraints if c.enabled and c.influence > 0]
+    if len(active) != 1:
+        return None
+    c = active[0]
+    if (c.type != 'COPY_TRANSFORMS' or c.influence < 1 or c.target != obj or c.mix_mode != 'REPLACE'
+            or c.owner_space != 'WORLD' or c.target_space != 'WORLD'):
+        return None
+    target = obj.data.bones.get(c.subtarget)
+    same_rest = target is not None and np.allclose(target.matrix_local, bone.matrix_local, atol=1e-5)
+    return target if same_rest else None
+
+
+def _parents(obj):
+    """{bone name: the bone it moves with} (its parent, or the bone it copies whole)."""
+    return {b.name: _copied_bone(obj, b) or b.parent for b in obj.data.bones}
+
+
 def read_rig(obj, mapping):
-    """TargetRig of the mapped bones and their ancestors, parents first, in world space."""
+    """TargetRig of the mapped bones and the bones they move with (their parents, or what a
+    parent copies), parents first, in world space."""
     bones = obj.data.bones
+    parent = _parents(obj)
     needed = set()
     for bone_name in mapping.values():
         b = bones[bone_name]
         while b is not None and b.name not in needed:
             needed.add(b.name)
-            b = b.parent
+            b = parent[b.name]
     depth = {}
     for n in needed:
         d, b = 0, bones[n]
-        while b.parent is not None:
-            d, b = d + 1, b.parent
+        while parent[b.name] is not None:
+            d, b = d + 1, parent[b.name]
+            if d > len(bones):
+                raise RigError(f"'{obj.name}': bone '{n}' follows itself (a parent or Copy Transforms loop)")
         depth[n] = d
     names = sorted(needed, key=lambda n: (depth[n], n))
     index = {n: i for i, n in enumerate(names)}
@@ -80,7 +105,7 @@ def read_rig(obj, mapping):
     floor = float((np.c_[points, np.ones(len(points))] @ world.T)[:, 2].min())
     return TargetRig(
         names=names,
-        parents=np.array([index[bones[n].parent.name] if bones[n].parent else -1 for n in names]),
+        parents=np.array([index[parent[n].name] if parent[n] else -1 for n in names]),
         rest_rot=orthonormalize(rest_rot),
         rest_head=rest_head,
         joint=np.array([joint_of.get(n, -1) for n in names]),

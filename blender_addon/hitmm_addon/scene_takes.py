@@ -105,7 +105,7 @@ def _write_actions(inter, label, solved, first_frame, base=None, edit=None):
             action["hitmm_first_frame"] = first_frame
             action.use_fake_user = True
             if obj.hitmm_preset == "RIGIFY_FK":
-                keyframes.set_ik_fk(obj, bone_names.RIGIFY_IK_FK_HOLDERS)
+                keyframes.set_switches(obj, bone_names.RIGIFY_FK_SWITCHES)
     except Exception:
         for obj, action in previous:
             if obj.animation_data:

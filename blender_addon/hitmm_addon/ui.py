@@ -62,8 +62,9 @@ class HITMM_PT_main(_Sidebar, bpy.types.Panel):
         col.prop(s, "cfg_tmt")
         col.prop(s, "cfg_trt")
         if s.running:
-            row = layout.row()
-            row.operator("hitmm.cancel", icon='CANCEL')
+            col = layout.column(align=True)
+            col.prop(s, "progress", slider=True, text="")  # read-only: drawn as a bar
+            col.operator("hitmm.cancel", icon='CANCEL')
         else:
             layout.operator("hitmm.generate", icon='PLAY')
         if s.status:

@@ -1,7 +1,9 @@
 """Helpers of the add-on's headless tests: enabling it from the source tree, a clean scene, the
 CMU interaction, a stand-in model, and measuring where a retargeted rig's joints end up."""
+import hashlib
 import os
 import sys
+import threading
 
 import addon_utils
 import bpy
@@ -61,24 +63,40 @@ def save_json(inter, name):
 
 
 class StandInModel:
-    """Answers generate/edit with prepared interactions, records the calls, can fail on demand."""
+    """Answers generate/edit with prepared interactions, records the calls, can fail on demand.
+    With steps=N it runs like the real model on the add-on's worker thread, one step at a time:
+    before each of its N progress reports it waits for the test to release `gate` (a semaphore),
+    so a test decides exactly how far a run gets; `step` says how far it got. A progress
+    callback answering False (cancelled) makes it raise hitmm.Cancelled, as the real model does."""
     fps, min_frames, max_frames = 30.0, 15, 300
 
-    def __init__(self, generate=None, edit=None, error=None):
+    def __init__(self, generate=None, edit=None, error=None, steps=0, timeout=60.0):
         self.generate_result, self.edit_result, self.error, self.calls = generate, edit, error, []
+        self.steps, self.timeout, self.step, self.threads = steps, timeout, 0, []
+        self.gate = threading.Semaphore(0)
+
+    def _run(self, progress):
+        self.threads.append(threading.get_ident())
+        for i in range(1, self.steps + 1):
+            if not self.gate.acquire(timeout=self.timeout):
+                raise RuntimeError(f"stand-in model: step {i} was never released")
+            self.step = i
+            if progress is not None and not progress(i / self.steps, f"stand-in step {i}"):
+                import hitmm
+                raise hitmm.Cancelled("cancelled")
+        if self.error:
+            raise self.error
 
     def generate(self, text, **kw):
         self.calls.append(("generate", text, kw))
-        if kw.get("progress"):
+        if kw.get("progress") and not self.steps:
             kw["progress"](0.5, "stand-in")
-        if self.error:
-            raise self.error
+        self._run(kw.get("progress"))
         return self.generate_result
 
     def edit(self, inter, text, start, end, **kw):
         self.calls.append(("edit", text, start, end, kw))
-        if self.error:
-            raise self.error
+        self._run(kw.get("progress"))
         return self.edit_result
 
 
@@ -127,3 +145,80 @@ def evaluated_heads(obj, bones, frames):
 
 def native_model():
     return sys.modules[ADDON + ".native"].get_model()
+
+
+def _idprops(holder):
+    return tuple(sorted((k, repr(v.to_dict() if hasattr(v, "to_dict") else v)) for k, v in holder.items()))
+
+
+def _rna_values(item):
+    return tuple((p.identifier, getattr(item, p.identifier)) for p in item.bl_rna.properties
+                 if p.identifier != "rna_type" and p.type not in {'POINTER', 'COLLECTION'})
+
+
+def scene_state():
+    """What an operation of the add-on may change, as a comparable value (fetched afresh from
+    bpy.data each call: after an undo, older Python references are stale): every action with its
+    keys (hashed), custom properties and fake user; the takes list and active take; each
+    armature's active action, bone rotation modes, mapping and custom pose-bone properties; the
+    objects, texts (hashed), frame range, current frame and fps. The status line, progress and
+    running flag are left out: they report on the last run rather than being part of the scene."""
+    scene = bpy.context.scene
+    s = scene.hitmm
+    actions = {}
+    for a in bpy.data.actions:
+        curves = []
+        for fc in a.fcurves:
+            co = np.empty(2 * len(fc.keyframe_points), dtype=np.float32)
+            fc.keyframe_points.foreach_get("co", co)
+            curves.append((fc.data_path, fc.array_index, fc.group.name if fc.group else "",
+                           len(fc.keyframe_points), hashlib.sha1(co.tobytes()).hexdigest()))
+        actions[a.name] = (a.use_fake_user, _idprops(a), tuple(sorted(curves)))
+    armatures = {}
+    for obj in bpy.data.objects:
+        if obj.type != 'ARMATURE':
+            continue
+        ad = obj.animation_data
+        armatures[obj.name] = (
+            ad.action.name if ad and ad.action else None,
+            tuple((pb.name, pb.rotation_mode, _idprops(pb)) for pb in obj.pose.bones),
+            tuple((m.joint, m.bone) for m in obj.hitmm_mapping), obj.hitmm_preset)
+    return {
+        "actions": actions,
+        "takes": [_rna_values(t) for t in s.takes],
+        "active_take": s.active_take,
+        "persons": tuple(o.name if o else None for o in (s.person1, s.person2)),
+        "armatures": armatures,
+        "objects": sorted(o.name for o in bpy.data.objects),
+        "texts": {t.name: hashlib.sha1(t.as_string().encode()).hexdigest() for t in bpy.data.texts},
+        "frames": (scene.frame_start, scene.frame_end, scene.frame_current, scene.render.fps),
+    }
+
+
+def state_difference(a, b):
+    """'' when equal, else which parts of two scene_state() values differ."""
+    out = []
+    for key in a:
+        if a[key] != b[key]:
+            if isinstance(a[key], dict):
+                changed = sorted(k for k in a[key].keys() | b[key].keys() if a[key].get(k) != b[key].get(k))
+                out.append(f"{key}: {changed[:6]}")
+            else:
+                out.append(f"{key}: {str(a[key])[:200]} != {str(b[key])[:200]}")
+    return "; ".join(out)
+
+
+def assert_same_state(actual, expected, what):
+    diff = state_difference(actual, expected)
+    assert not diff, f"{what}: {diff}"
+
+
+def start_undo_history():
+    """Pushes two undo steps, the second after a change of the current frame (which
+    scene_state includes): one undo past the operation under test must land on the second.
+    (In background mode the first undo_push creates the undo stack.) Returns scene_state()."""
+    scene = bpy.context.scene
+    bpy.ops.ed.undo_push(message="hitmm test: before the baseline")
+    scene.frame_current = scene.frame_current + 1 if scene.frame_current < scene.frame_end else scene.frame_start
+    bpy.ops.ed.undo_push(message="hitmm test: baseline")
+    return scene_state()

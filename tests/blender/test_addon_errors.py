@@ -1,7 +1,8 @@
 """Bad inputs are reported and change nothing; the add-on loads with a clear message, not a
-traceback, when its bundled native module was built for another Python. (Undo itself cannot be
-driven headless: bpy.ops.ed.undo's poll fails without a window, so these check that a failed
-operation leaves no new action, object, text or take.)"""
+traceback, when its bundled native module was built for another Python. These check that a failed
+operation leaves no new action, object, text or take; undo itself is tested in test_addon_undo.py
+(headless: the first ed.undo_push() creates the undo stack) and, for a run on the worker thread
+in a real window, in run_gui_tests.py."""
 import os
 import shutil
 import sys

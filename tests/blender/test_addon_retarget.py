@@ -58,9 +58,11 @@ def check_every_frame_keyed(obj, first, n):
     return mapped
 
 
-def follow_errors(scene, inter, label=""):
+def follow_errors(scene, inter, label="", measured=None):
     """Largest distances (m) between where the rigs' hips, feet and hands are and where the source
-    puts them (scaled to each rig), over every frame of both people."""
+    puts them (scaled to each rig), over every frame of both people. measured: {armature name:
+    {joint: bone}}, bones measured in place of the mapped ones (a generated Rigify rig's DEF bones);
+    'solver' compares them with where the solver puts the mapped bones."""
     rig_data, scene_takes, retarget = modules()
     objs = scene_takes.characters(scene)
     rigs = [rig_data.read_rig(o, rig_data.mapping_of(o)) for o in objs]
@@ -73,7 +75,8 @@ def follow_errors(scene, inter, label=""):
         bone = {j: rig.names[rig.bone_of(j)] for j in ("l_hip", "r_hip", "l_ankle", "r_ankle", "l_shoulder",
                                                         "r_shoulder", "l_elbow", "r_elbow", "l_wrist", "r_wrist")}
         joints = list(bone)
-        heads = sup.evaluated_heads(obj, [bone[j] for j in joints], frames)
+        instead = (measured or {}).get(obj.name, {})
+        heads = sup.evaluated_heads(obj, [instead.get(j, bone[j]) for j in joints], frames)
         h = {j: heads[:, i] for i, j in enumerate(joints)}
         scale = retarget.person_scale(src, rig, placement)
         P = src.positions

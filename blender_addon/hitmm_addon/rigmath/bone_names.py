@@ -72,8 +72,12 @@ PRESET_LABELS = {
     "RIGIFY_DEF": "Rigify DEF bones", "MIXAMO": "Mixamo", "UNREAL": "Unreal mannequin",
 }
 
-# Rigify's IK/FK switch properties live on these pose bones; keying FK controls needs IK_FK = 1.
-RIGIFY_IK_FK_HOLDERS = ("upper_arm_parent.L", "upper_arm_parent.R", "thigh_parent.L", "thigh_parent.R")
+# Rigify switch properties (custom properties of e.g. upper_arm_parent.L, thigh_parent.L, torso)
+# that make each FK control a plain child of its parent chain, as keying FK controls assumes:
+# limbs in FK (IK_FK 1), FK limbs following their parent (FK_limb_follow 0, else they keep the
+# root's rotation), neck and head following the chest and neck (neck_follow/head_follow 1, else
+# they partly keep the torso's rotation).
+RIGIFY_FK_SWITCHES = {"IK_FK": 1.0, "FK_limb_follow": 0.0, "neck_follow": 1.0, "head_follow": 1.0}
 
 REQUIRED_JOINTS = ("pelvis", "l_hip", "r_hip", "l_knee", "r_knee", "l_ankle", "r_ankle",
                    "l_shoulder", "r_shoulder", "l_elbow", "r_elbow")

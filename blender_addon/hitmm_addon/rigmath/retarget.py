@@ -9,7 +9,8 @@ For a target bone with rest world rotation B and source joint j:
               between the source joint positions;
   twist       from the source's local rotations (carried in G_j);
   root        facing and tilt from the hips, spine and shoulders (a weighted Kabsch fit), the hips'
-              midpoint placed at the source's, scaled by the ratio of leg lengths;
+              midpoint placed at the source's, scaled by the ratio of leg lengths (through the
+              bones between root and hips, which on a generated Rigify rig turn with spine1);
   feet        ankles held still while their contact label is on (a heel-planted foot; toe-only
               contact lets the heel roll) by a two-bone IK on hip and knee (foot_lock).
 Local pose rotations follow from world rotations parents first:
@@ -30,7 +31,7 @@ _TOP_JOINTS = ("neck", "spine3", "spine2", "spine1")
 class TargetRig:
     """The bones a retarget needs (mapped ones and their ancestors), parents first."""
     names: list
-    parents: np.ndarray     # [n] index of the parent in names, -1 for none
+    parents: np.ndarray     # [n] index in names of the bone each moves with (its parent), -1 for none
     rest_rot: np.ndarray    # [n,3,3] rest rotation in world space (orthonormal)
     rest_head: np.ndarray   # [n,3] rest head position in world space
     joint: np.ndarray       # [n] SMPL joint index driving the bone, -1 when unmapped
@@ -271,10 +272,9 @@ def retarget(src, rig, placement, lock_feet=True):
 
     i = smpl.INDEX
     l_hip, r_hip = rig.bone_of("l_hip"), rig.bone_of("r_hip")
-    hips_mid_rest = 0.5 * (rig.rest_head[l_hip] + rig.rest_head[r_hip])
     hips_mid = scale.apply(0.5 * (P[:, i["l_hip"]] + P[:, i["r_hip"]]))
-    root_offset = rig.rest_rot[root].T @ (hips_mid_rest - rig.rest_head[root])
-    root_head = hips_mid - world[:, root] @ root_offset
+    at_origin = _heads(rig, world, root, np.zeros(3))
+    root_head = hips_mid - 0.5 * (at_origin[:, l_hip] + at_origin[:, r_hip])
     if lock_feet:
         root_head = _lock_feet(rig, world, root, root_head, src)
         _follow(rig, world, mapped_set)
