@@ -15,7 +15,7 @@ namespace hitmm::cli {
 // any other exception exits 1 with an "internal error" message. Never lets an exception escape.
 void run_guarded(const std::string& command, const std::function<void()>& body);
 
-// --iterations, --cfg-tmt, --cfg-trt, --temperature, --top-k (generate, edit, eval).
+// --iterations, --cfg-tmt, --cfg-trt, --temperature, --top-k, --choice-noise (generate, edit, eval).
 void add_sampling_options(CLI::App& cmd, SamplingOptions& s);
 
 void add_convert_command(CLI::App& app);

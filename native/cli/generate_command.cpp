@@ -75,6 +75,9 @@ void add_sampling_options(CLI::App& cmd, SamplingOptions& s) {
   cmd.add_option("--temperature", s.temperature, "sampling temperature [0, 10]; 0 = most likely code")
       ->capture_default_str();
   cmd.add_option("--top-k", s.top_k, "sample among the k most likely codes (0 = all)")->capture_default_str();
+  cmd.add_option("--choice-noise", s.choice_noise,
+                 "Gumbel noise on which decoded codes are kept first [0, 50]; 0 = the surest")
+      ->capture_default_str();
 }
 
 void add_generate_command(CLI::App& app) {

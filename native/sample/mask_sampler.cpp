@@ -30,6 +30,7 @@ void SamplingOptions::validate() const {
   check_range(cfg_trt, 0, 50, "cfg_trt");
   check_range(temperature, 0, 10, "temperature");
   check_range(static_cast<double>(top_k), 0, 1e9, "top_k");
+  check_range(choice_noise, 0, 50, "choice_noise");
 }
 
 at::Tensor remask_counts(const at::Tensor& editable, int64_t i, int64_t I) {
@@ -53,9 +54,10 @@ at::Tensor sample_base_layer(Tmt& tmt, const at::Tensor& cond, const at::Tensor&
   auto m = editable.sum(1);                                            // [B] editable counts
   const auto pad = at::full({B, L}, pad_token(n_codes), at::kLong);
   auto tokens = at::where(real, known.to(at::kLong).clamp(0, n_codes - 1), pad);  // [B, L]
-  // Confidence so far: -1 = not yet predicted, +inf = fixed (known or decided for good).
+  // Remasking score so far (log-probability, plus noise): -inf = not yet predicted, +inf = fixed
+  // (known or decided for good).
   const auto fixed_score = at::full({B, L}, INFINITY, at::kDouble);
-  auto score = at::where(editable, at::full({B, L}, -1.0, at::kDouble), fixed_score);
+  auto score = at::where(editable, at::full({B, L}, -INFINITY, at::kDouble), fixed_score);
   const int64_t I = options.iterations;
   for (int64_t i = 0; i < I; ++i) {
     auto n_mask = remask_counts(m, i, I);                              // [B]
@@ -66,7 +68,13 @@ at::Tensor sample_base_layer(Tmt& tmt, const at::Tensor& cond, const at::Tensor&
     auto drawn = sample_codes(logits, options.temperature, options.top_k, generator);
     tokens = at::where(masked, drawn.codes, tokens);
     auto decided = editable & ~masked;
-    score = at::where(masked, drawn.confidence.to(at::kDouble), at::where(decided, fixed_score, score));
+    auto fresh = drawn.confidence.to(at::kDouble).clamp_min(1e-30).log();  // [B, L]
+    const double noise = options.choice_noise * (1.0 - static_cast<double>(i + 1) / static_cast<double>(I));
+    if (noise > 0) {
+      auto u = at::rand({B, L}, generator, at::kDouble).clamp(1e-12, 1.0 - 1e-12);
+      fresh = fresh - noise * (-u.log()).log();  // + noise * Gumbel(0, 1)
+    }
+    score = at::where(masked, fresh, at::where(decided, fixed_score, score));
     if (on_iteration && !on_iteration(i + 1, I)) throw Cancelled("generation cancelled");
   }
   return tokens;

@@ -117,6 +117,33 @@ TEST(MaskSampler, CancelledByTheCallbackAndOptionsChecked) {
   EXPECT_THROW(bad.validate(), InvalidArgument);
 }
 
+// With argmax codes (temperature 0) the seed has nothing to draw, unless choice noise reorders
+// which positions are kept first: then seeds differ, and each seed still repeats exactly.
+TEST(MaskSampler, ChoiceNoiseReordersDecisionsAndStaysSeeded) {
+  c10::InferenceMode guard;
+  auto tmt = tiny_tmt();
+  auto lengths = torch::tensor({10, 10}, torch::kLong);
+  auto known = torch::zeros({2, 20}, torch::kLong);
+  auto editable = torch::ones({2, 20}, torch::kBool);
+  auto cond = torch::randn({2, 8});
+  SamplingOptions o;
+  o.temperature = 0.0;
+  o.iterations = 6;
+  auto run = [&](uint64_t seed) { return sample_base_layer(tmt, cond, lengths, known, editable, o, seeded_generator(seed)); };
+  auto plain = run(1);
+  for (uint64_t seed = 2; seed < 6; ++seed) EXPECT_TRUE(run(seed).equal(plain)) << seed;
+  o.choice_noise = 20.0;
+  auto noisy = run(1);
+  EXPECT_TRUE(run(1).equal(noisy));
+  int64_t differing = 0;
+  for (uint64_t seed = 2; seed < 6; ++seed) differing += run(seed).equal(noisy) ? 0 : 1;
+  EXPECT_GT(differing, 0);
+  o.choice_noise = -1.0;
+  EXPECT_THROW(o.validate(), InvalidArgument);
+  o.choice_noise = 51.0;
+  EXPECT_THROW(o.validate(), InvalidArgument);
+}
+
 TEST(ResidualSampler, KnownLayersKeptOutsideTheEditAndPadsAbsent) {
   c10::InferenceMode guard;
   auto trt = tiny_trt();

@@ -5,7 +5,9 @@
 //   masked: those with the lowest confidence so far (never-predicted ones first); one TMT forward
 //   over the doubled batch gives CFG logits uncond + guidance * (cond - uncond); codes are drawn
 //   (token_sampling.h) for the masked positions, and their confidence is kept for the next
-//   remasking. Positions that were not masked at iteration i stay fixed from then on, so after the
+//   remasking (as log-probabilities plus choice_noise * (1 - t_{i+1}) * Gumbel noise when
+//   choice_noise > 0, so early decisions are spread over the timeline instead of going to the
+//   codes the model is surest of everywhere, MaskGIT's choice temperature). Positions that were not masked at iteration i stay fixed from then on, so after the
 //   last iteration every editable position holds a code. Fixed (non-editable) positions keep the
 //   known code throughout and condition every prediction: that is temporal editing.
 #pragma once
@@ -25,6 +27,7 @@ struct SamplingOptions {
   double cfg_trt = 4.0;        // residual-layer guidance scale, [0, 50]
   double temperature = 1.0;    // [0, 10]; 0 = argmax
   int64_t top_k = 0;           // [0, n_codes]; 0 = all codes
+  double choice_noise = 0.0;   // [0, 50]: Gumbel noise on the remasking scores (see above)
   void validate() const;       // InvalidArgument naming the field and its range
 };
 
