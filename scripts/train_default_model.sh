@@ -5,6 +5,8 @@
 #   bash scripts/train_default_model.sh [work_dir]     (default: ./work)
 # Wall-time budgets (minutes) per stage: HITMM_MIN_TOKENIZER, HITMM_MIN_TMT, HITMM_MIN_TRT,
 # HITMM_MIN_LENGTH, HITMM_MIN_EVALUATOR. The recipe (data seed, configs, steps, times) lands in the model's manifest.
+# The generator stages run as HITMM_RANKS data-parallel processes of one thread each (default: one
+# per core), which trains faster on a small CPU than one multi-threaded process.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 hitmm=${HITMM_BIN:-$here/build/hitmm}
@@ -25,14 +27,23 @@ if [ ! -f "$run/tokenizer.ckpt" ]; then
   cp "$run/tokenizer_run/tokenizer.ckpt" "$run/tokenizer.ckpt"
   cp "$run/tokenizer_run/tokenizer_eval.json" "$run/tokenizer_eval.json"
 fi
+ranks=${HITMM_RANKS:-$(nproc 2>/dev/null || echo 1)}
 stage() {  # stage name, output file, options...
-  local name=$1 out=$2
+  local name=$1 out=$2 port=$((29500 + RANDOM % 400)) pids=() r
   shift 2
   [ -f "$run/$out" ] && return 0
-  "$hitmm" train "$name" "${sets[@]}" --model "$run" --note "$note" --resume "$@"
+  local args=(train "$name" "${sets[@]}" --model "$run" --note "$note" --resume "$@")
+  for r in $(seq 1 $((ranks - 1))); do
+    RANK=$r WORLD_SIZE=$ranks MASTER_PORT=$port HITMM_NUM_THREADS=1 "$hitmm" "${args[@]}" --quiet &
+    pids+=($!)
+  done
+  RANK=0 WORLD_SIZE=$ranks MASTER_PORT=$port HITMM_NUM_THREADS=$(( ranks > 1 ? 1 : $(nproc 2>/dev/null || echo 1) )) "$hitmm" "${args[@]}"
+  for r in "${pids[@]}"; do wait "$r"; done
 }
-stage tmt tmt.ckpt --steps 2000 --batch 64 --lr 6e-4 --warmup 100 --max-minutes "${HITMM_MIN_TMT:-30}"
-stage trt trt.ckpt --steps 1500 --batch 64 --lr 6e-4 --warmup 100 --max-minutes "${HITMM_MIN_TRT:-20}"
+# Whole clips (--crop-tokens 0): generation asks for up to 10 s, so every position is trained.
+stage tmt tmt.ckpt --steps 4000 --batch 64 --lr 8e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 \
+  --max-minutes "${HITMM_MIN_TMT:-62}"
+stage trt trt.ckpt --steps 1500 --batch 64 --lr 6e-4 --warmup 100 --crop-tokens 0 --max-minutes "${HITMM_MIN_TRT:-20}"
 stage length length.ckpt --steps 1500 --batch 128 --lr 1e-3 --warmup 100 --max-minutes "${HITMM_MIN_LENGTH:-5}"
 # The evaluator that `hitmm eval` grades with: its own seed and architecture (GRUs, not the
 # generator's transformer); its steps, seed and data are kept in the file's metadata.

@@ -41,16 +41,28 @@ Interaction Interaction::from_joints(const at::Tensor& joints, std::string text,
   expect_shape(joints, {n_persons, -1, n_joints, 3}, "joints");
   if (joints.size(1) < 2) throw InvalidArgument("joints must hold at least 2 frames");
   expect_finite(joints, "joints");
+  std::vector<at::Tensor> rotations;
+  for (int p = 0; p < n_persons; ++p) {
+    auto positions = joints[p].to(at::kFloat);                          // [T, 22, 3]
+    rotations.push_back(rotations_from_positions(positions, offsets_from_positions(positions)));
+  }
+  return from_motion(joints, at::stack(rotations), std::move(text), seed, fps);
+}
+
+Interaction Interaction::from_motion(const at::Tensor& joints, const at::Tensor& rotations, std::string text,
+                                     int64_t seed, double fps) {
+  expect_shape(joints, {n_persons, -1, n_joints, 3}, "joints");
+  if (joints.size(1) < 2) throw InvalidArgument("joints must hold at least 2 frames");
+  expect_shape(rotations, {n_persons, joints.size(1), n_joints, 4}, "rotations");
+  expect_finite(joints, "joints");
   Interaction out;
   out.joints = joints.to(at::kFloat).contiguous();
-  std::vector<at::Tensor> rotations, contacts;
+  out.rotations = rotations.to(at::kFloat).contiguous();               // [2, T, 22, 4]
+  std::vector<at::Tensor> contacts;
   for (int p = 0; p < n_persons; ++p) {
-    auto positions = out.joints[p];                                     // [T, 22, 3]
-    rotations.push_back(rotations_from_positions(positions, offsets_from_positions(positions)));
-    auto c = foot_contacts(positions);                                  // [T-1, 4]
+    auto c = foot_contacts(out.joints[p]);                              // [T-1, 4]
     contacts.push_back(at::cat({c, c.slice(0, -1)}, 0));                // [T, 4]
   }
-  out.rotations = at::stack(rotations).to(at::kFloat).contiguous();   // [2, T, 22, 4]
   out.contacts = at::stack(contacts).contiguous();                    // [2, T, 4]
   out.fps = fps;
   out.text = std::move(text);

@@ -10,14 +10,35 @@
 
 namespace hitmm {
 
+namespace {
+
+void check_region(int64_t T, int64_t start, int64_t end, int64_t crossfade, const char* what) {
+  if (start < 0 || end > T || start >= end || crossfade < 0) {
+    throw InvalidArgument(std::string(what) + ": need 0 <= start < end <= T and crossfade >= 0");
+  }
+}
+
+// Weight of the source at frame start + k of the region: a smoothstep from 1 to 0 over the
+// crossfade inside each interior border (no velocity kink), 0 elsewhere.
+double source_weight(int64_t k, int64_t len, bool left, bool right, int64_t crossfade) {
+  auto fade = [crossfade](int64_t from_border) {
+    const double x = static_cast<double>(from_border + 1) / static_cast<double>(crossfade + 1);
+    return 1.0 - x * x * (3.0 - 2.0 * x);
+  };
+  double keep = 0.0;
+  if (left && k < crossfade) keep = std::max(keep, fade(k));
+  if (right && len - 1 - k < crossfade) keep = std::max(keep, fade(len - 1 - k));
+  return keep;
+}
+
+}  // namespace
+
 at::Tensor blend_region(const at::Tensor& source, const at::Tensor& regenerated, int64_t start,
                         int64_t end, int64_t crossfade) {
   expect_shape(source, {-1, n_joints, 3}, "source");
   expect_shape(regenerated, source.sizes().vec(), "regenerated");
   const int64_t T = source.size(0);
-  if (start < 0 || end > T || start >= end || crossfade < 0) {
-    throw InvalidArgument("blend_region: need 0 <= start < end <= T and crossfade >= 0");
-  }
+  check_region(T, start, end, crossfade, "blend_region");
   const bool left = start > 0, right = end < T;
   auto xz = [](const at::Tensor& frame) {  // [22, 3] -> pelvis offset [3] with y = 0
     auto v = frame[pelvis].clone();
@@ -34,15 +55,27 @@ at::Tensor blend_region(const at::Tensor& source, const at::Tensor& regenerated,
   for (int64_t k = 0; k < len; ++k) {
     const double u = len > 1 ? static_cast<double>(k) / static_cast<double>(len - 1) : 0.0;
     auto moved = regenerated[start + k] + (d_left * (1.0 - u) + d_right * u);  // [22, 3]
-    // Weight of the source: a smoothstep from 1 to 0 over the crossfade (no velocity kink).
-    auto fade = [crossfade](int64_t from_border) {
-      const double x = static_cast<double>(from_border + 1) / static_cast<double>(crossfade + 1);
-      return 1.0 - x * x * (3.0 - 2.0 * x);
-    };
-    double keep = 0.0;
-    if (left && k < crossfade) keep = std::max(keep, fade(k));
-    if (right && len - 1 - k < crossfade) keep = std::max(keep, fade(len - 1 - k));
+    const double keep = source_weight(k, len, left, right, crossfade);
     out[start + k].copy_(source[start + k] * keep + moved * (1.0 - keep));
+  }
+  return out;
+}
+
+at::Tensor blend_rotations(const at::Tensor& source, const at::Tensor& regenerated, int64_t start,
+                           int64_t end, int64_t crossfade) {
+  expect_shape(source, {-1, n_joints, 4}, "source rotations");
+  expect_shape(regenerated, source.sizes().vec(), "regenerated rotations");
+  const int64_t T = source.size(0);
+  check_region(T, start, end, crossfade, "blend_rotations");
+  const bool left = start > 0, right = end < T;
+  const int64_t len = end - start;
+  auto out = source.clone();
+  for (int64_t k = 0; k < len; ++k) {
+    auto a = source[start + k], b = regenerated[start + k];               // [22, 4]
+    b = b * at::where((a * b).sum(-1, true) < 0, -1.0, 1.0).to(b.dtype());  // the same hemisphere
+    const double keep = source_weight(k, len, left, right, crossfade);
+    auto q = a * keep + b * (1.0 - keep);
+    out[start + k].copy_(q / q.norm(2, -1, true).clamp_min(1e-8));
   }
   return out;
 }

@@ -10,6 +10,7 @@
 #include "hitmm/motion/errors.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/motion/root_relative.h"
+#include "hitmm/motion/skeleton.h"
 #include "hitmm/sample/edit_blend.h"
 #include "hitmm/sample/residual_sampler.h"
 #include "hitmm/text/caption_tokenizer.h"
@@ -50,9 +51,13 @@ at::Tensor decode_pairs(RvqVae tokenizer, const at::Tensor& tokens, const at::Te
   return decoded.reshape({B, 2, decoded.size(1), n_feature_dims});
 }
 
-// Absolute features [2, F, 262] (person 1's canonical frame) -> joints [2, F + 1, 22, 3].
-at::Tensor joints_of(const at::Tensor& features) {
-  return at::stack({decode_features(features[0]).positions, decode_features(features[1]).positions});
+// Absolute features [2, F, 262] (person 1's canonical frame) -> joints [2, F + 1, 22, 3] and the
+// decoded rotations [2, F + 1, 22, 4] (local; the root's in that frame). The decoded rotations are
+// the model's own: rotations solved again from the decoded joints differ from the data's (their
+// twists follow small bone-length changes), which the evaluator grades as another motion.
+std::pair<at::Tensor, at::Tensor> motion_of(const at::Tensor& features) {
+  const auto a = decode_features(features[0]), b = decode_features(features[1]);
+  return {at::stack({a.positions, b.positions}), at::stack({a.rotations, b.rotations})};
 }
 
 at::Tensor encode_text(const GeneratorModel& m, const std::string& text, int64_t copies,
@@ -149,9 +154,9 @@ GenerateResult Pipeline::generate(const GenerateOptions& o, const ProgressCallba
   report(0.97, "joints");
   for (int64_t v = 0; v < V; ++v) {
     const int64_t F = frames > 0 ? frames - 1 : ds * lengths[v].item<int64_t>();
-    auto joints = joints_of(absolute[v].narrow(1, 0, F));             // [2, F + 1, 22, 3]
+    auto [joints, rotations] = motion_of(absolute[v].narrow(1, 0, F));  // [2, F + 1, 22, 3 | 4]
     result.interactions.push_back(
-        Interaction::from_joints(joints, o.text, static_cast<int64_t>(o.seed), m.fps));
+        Interaction::from_motion(joints, rotations, o.text, static_cast<int64_t>(o.seed), m.fps));
   }
   report(1.0, "done");
   return result;
@@ -207,7 +212,9 @@ GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
   auto local = decode_pairs(tokenizer, tokens, lengths);                                    // [1, 2, 4n, 262]
   auto absolute = from_root_relative(m.normalizer.denormalize(local), coded.starts.unsqueeze(0));
   report(0.97, "joints");
-  auto decoded = from_canonical(joints_of(absolute[0].narrow(1, 0, T - 1)), pair.frame);   // [2, T, 22, 3]
+  auto [canonical, rotations] = motion_of(absolute[0].narrow(1, 0, T - 1));
+  auto decoded = from_canonical(canonical, pair.frame);                                    // [2, T, 22, 3]
+  rotations.select(2, pelvis).copy_(rotate_from_canonical(rotations.select(2, pelvis), pair.frame));
 
   Interaction out;
   out.joints = source.joints.clone();
@@ -217,11 +224,11 @@ GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
     const bool edited = (p == 0 && o.persons != EditPersons::second) || (p == 1 && o.persons != EditPersons::first);
     if (edited) out.joints[p].copy_(blend_region(source.joints[p], decoded[p], o.start, o.end, edit_crossfade_frames));
   }
-  auto rebuilt = Interaction::from_joints(out.joints);  // rotations and contacts of the new motion
+  auto rebuilt = Interaction::from_motion(out.joints, out.rotations);  // contacts of the new motion
   for (int p = 0; p < n_persons; ++p) {
     const bool edited = (p == 0 && o.persons != EditPersons::second) || (p == 1 && o.persons != EditPersons::first);
     if (!edited) continue;
-    out.rotations[p].slice(0, o.start, o.end).copy_(rebuilt.rotations[p].slice(0, o.start, o.end));
+    out.rotations[p].copy_(blend_rotations(source.rotations[p], rotations[p], o.start, o.end, edit_crossfade_frames));
     out.contacts[p].slice(0, o.start, o.end).copy_(rebuilt.contacts[p].slice(0, o.start, o.end));
   }
   out.fps = source.fps;

@@ -11,7 +11,6 @@
 #include "hitmm/model/crossover.h"
 #include "hitmm/motion/errors.h"
 #include "hitmm/motion/features.h"
-#include "hitmm/motion/root_relative.h"
 #include "hitmm/tokenizer/motion_tokenizer.h"
 
 namespace hitmm {
@@ -32,7 +31,10 @@ TokenClip encode_clip(const at::Tensor& joints, const at::Tensor& rotations, std
   auto coded = tokenize_motion(tokenizer, normalizer, features);
   TokenClip clip;
   clip.tokens = coded.tokens;                                                       // [2, n, Q]
-  clip.first = normalizer.normalize(to_root_relative(features.narrow(1, 0, 1))).squeeze(1);  // [2, 262]
+  // Frame 0 as the decoder gives it back, the form the placement estimator is fed at generation
+  // time (the raw frame differs from it by up to 0.6 std in some channels, measured, which the
+  // estimator fitted to the raw frames does not survive).
+  clip.first = tokenizer->decode(coded.tokens).select(1, 0);                       // [2, 262]
   clip.offset = coded.starts[1] - coded.starts[0];                                  // [2]
   clip.captions = std::move(captions);
   return clip;

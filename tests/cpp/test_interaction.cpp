@@ -35,6 +35,15 @@ TEST(Interaction, FromJointsFillsEveryField) {
 }
 
 TEST(Interaction, ValidationNamesTheField) {
+  {  // given rotations are kept as they are; contacts come from the feet as with from_joints
+    auto joints = test::smooth_pair(20, 3);
+    auto rotations = at::randn({2, 20, 22, 4});
+    rotations = rotations / rotations.norm(2, -1, true);
+    auto made = Interaction::from_motion(joints, rotations, "x", 1);
+    EXPECT_TRUE(made.rotations.equal(rotations));
+    EXPECT_TRUE(made.contacts.equal(Interaction::from_joints(joints).contacts));
+    EXPECT_THROW(Interaction::from_motion(joints, rotations.narrow(1, 0, 19)), InvalidArgument);
+  }
   EXPECT_THROW(Interaction::from_joints(at::zeros({1, 5, 22, 3})), InvalidArgument);
   EXPECT_THROW(Interaction::from_joints(at::zeros({2, 1, 22, 3})), InvalidArgument);
   auto bad = test::smooth_pair(5, 1);

@@ -183,6 +183,24 @@ TEST(EditBlend, ExactOutsideContinuousAtTheBorders) {
   EXPECT_THROW(blend_region(source, regenerated, 30, 10, 4), InvalidArgument);
 }
 
+TEST(EditBlend, RotationsExactOutsideUnitInsideAndTheNewOnesInTheMiddle) {
+  auto unit = [](const torch::Tensor& q) { return q / q.norm(2, -1, true); };
+  auto source = unit(torch::randn({40, 22, 4}));
+  auto regenerated = unit(torch::randn({40, 22, 4}));
+  regenerated.narrow(0, 20, 1).neg_();  // the same rotations as quaternions of the other sign
+  auto out = blend_rotations(source, regenerated, 8, 32, 4);
+  EXPECT_TRUE(out.narrow(0, 0, 8).equal(source.narrow(0, 0, 8)));
+  EXPECT_TRUE(out.narrow(0, 32, 8).equal(source.narrow(0, 32, 8)));
+  EXPECT_LT((out.norm(2, -1) - 1).abs().max().item<double>(), 1e-5);
+  // Past the crossfade the regenerated rotation itself (either sign), before it a mix.
+  auto same = [](const torch::Tensor& a, const torch::Tensor& b) { return (a * b).sum(-1).abs().min().item<double>(); };
+  EXPECT_GT(same(out[20], regenerated[20]), 1 - 1e-5);
+  EXPECT_GT(same(out[14], regenerated[14]), 1 - 1e-5);
+  EXPECT_LT(same(out[8], regenerated[8]), 1 - 1e-3);
+  EXPECT_THROW(blend_rotations(source, regenerated, 32, 8, 4), InvalidArgument);
+  EXPECT_THROW(blend_rotations(source, regenerated.narrow(0, 0, 30), 8, 12, 4), InvalidArgument);
+}
+
 TEST(ModelDir, MissingOrMismatchedStagesAreRefused) {
   namespace fs = std::filesystem;
   EXPECT_THROW(load_model_dir("/nonexistent/model"), IoError);

@@ -28,6 +28,9 @@ struct Interaction {
   // the positions, contacts from the feet.
   static Interaction from_joints(const at::Tensor& joints, std::string text = "",
                                  int64_t seed = -1, double fps = 30.0);
+  // The same with the rotations given (local, the root's in world space) [2, T, 22, 4].
+  static Interaction from_motion(const at::Tensor& joints, const at::Tensor& rotations,
+                                 std::string text = "", int64_t seed = -1, double fps = 30.0);
 };
 
 }  // namespace hitmm

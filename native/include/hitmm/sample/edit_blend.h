@@ -15,4 +15,9 @@ namespace hitmm {
 at::Tensor blend_region(const at::Tensor& source, const at::Tensor& regenerated, int64_t start,
                         int64_t end, int64_t crossfade);
 
+// The same crossfade for rotations: source, regenerated [T, 22, 4] unit quaternions -> [T, 22, 4],
+// normalised lerp on the same hemisphere inside the region, the source exactly outside it.
+at::Tensor blend_rotations(const at::Tensor& source, const at::Tensor& regenerated, int64_t start,
+                           int64_t end, int64_t crossfade);
+
 }  // namespace hitmm

@@ -2,8 +2,8 @@
 // as it is and mirrored (left/right, with the caption's words swapped).
 //
 //   clip joints [2, T, 22, 3] -> features [2, T-1, 262] (person 1's frame) -> tokens [2, n, Q]
-//   + each person's first frame (normalised root-relative) [2, 262] and the offset of person 2's
-//   start from person 1's [2] metres, for the placement estimator.
+//   + each person's first frame as decoded from its tokens (normalised root-relative) [2, 262]
+//   and the offset of person 2's start from person 1's [2] metres, for the placement estimator.
 // Batches are seeded by (seed, index) like data/batches.h: a mirrored or plain variant, a random
 // caption of the clip, and a random person swap (which person sits first on the timeline).
 #pragma once
@@ -21,7 +21,7 @@ namespace hitmm {
 
 struct TokenClip {
   at::Tensor tokens;  // [2, n, Q] int64
-  at::Tensor first;   // [2, 262] normalised root-relative frame 0
+  at::Tensor first;   // [2, 262] normalised root-relative frame 0, decoded from the tokens
   at::Tensor offset;  // [2] metres
   std::vector<std::string> captions;
 };
