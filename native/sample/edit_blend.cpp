@@ -31,15 +31,28 @@ double source_weight(int64_t k, int64_t len, bool left, bool right, int64_t cros
   return keep;
 }
 
+// Frames [start, end) of source [T, ...] replaced by mix(k, keep) for k = 0 .. len - 1, keep being
+// the source's weight there (source_weight); the source exactly elsewhere.
+template <typename Mix>
+at::Tensor crossfade_region(const at::Tensor& source, int64_t start, int64_t end, int64_t crossfade,
+                            const char* what, const Mix& mix) {
+  const int64_t T = source.size(0);
+  check_region(T, start, end, crossfade, what);
+  const bool left = start > 0, right = end < T;
+  const int64_t len = end - start;
+  auto out = source.clone();
+  for (int64_t k = 0; k < len; ++k) out[start + k].copy_(mix(k, source_weight(k, len, left, right, crossfade)));
+  return out;
+}
+
 }  // namespace
 
 at::Tensor blend_region(const at::Tensor& source, const at::Tensor& regenerated, int64_t start,
                         int64_t end, int64_t crossfade) {
   expect_shape(source, {-1, n_joints, 3}, "source");
   expect_shape(regenerated, source.sizes().vec(), "regenerated");
-  const int64_t T = source.size(0);
-  check_region(T, start, end, crossfade, "blend_region");
-  const bool left = start > 0, right = end < T;
+  check_region(source.size(0), start, end, crossfade, "blend_region");
+  const bool left = start > 0, right = end < source.size(0);
   auto xz = [](const at::Tensor& frame) {  // [22, 3] -> pelvis offset [3] with y = 0
     auto v = frame[pelvis].clone();
     v[1] = 0;
@@ -51,33 +64,23 @@ at::Tensor blend_region(const at::Tensor& source, const at::Tensor& regenerated,
   if (!left) d_left = d_right;
   if (!right) d_right = d_left;
   const int64_t len = end - start;
-  auto out = source.clone();
-  for (int64_t k = 0; k < len; ++k) {
+  return crossfade_region(source, start, end, crossfade, "blend_region", [&](int64_t k, double keep) {
     const double u = len > 1 ? static_cast<double>(k) / static_cast<double>(len - 1) : 0.0;
     auto moved = regenerated[start + k] + (d_left * (1.0 - u) + d_right * u);  // [22, 3]
-    const double keep = source_weight(k, len, left, right, crossfade);
-    out[start + k].copy_(source[start + k] * keep + moved * (1.0 - keep));
-  }
-  return out;
+    return source[start + k] * keep + moved * (1.0 - keep);
+  });
 }
 
 at::Tensor blend_rotations(const at::Tensor& source, const at::Tensor& regenerated, int64_t start,
                            int64_t end, int64_t crossfade) {
   expect_shape(source, {-1, n_joints, 4}, "source rotations");
   expect_shape(regenerated, source.sizes().vec(), "regenerated rotations");
-  const int64_t T = source.size(0);
-  check_region(T, start, end, crossfade, "blend_rotations");
-  const bool left = start > 0, right = end < T;
-  const int64_t len = end - start;
-  auto out = source.clone();
-  for (int64_t k = 0; k < len; ++k) {
+  return crossfade_region(source, start, end, crossfade, "blend_rotations", [&](int64_t k, double keep) {
     auto a = source[start + k], b = regenerated[start + k];               // [22, 4]
     b = b * at::where((a * b).sum(-1, true) < 0, -1.0, 1.0).to(b.dtype());  // the same hemisphere
-    const double keep = source_weight(k, len, left, right, crossfade);
     auto q = a * keep + b * (1.0 - keep);
-    out[start + k].copy_(q / q.norm(2, -1, true).clamp_min(1e-8));
-  }
-  return out;
+    return q / q.norm(2, -1, true).clamp_min(1e-8);
+  });
 }
 
 }  // namespace hitmm

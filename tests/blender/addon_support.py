@@ -30,6 +30,16 @@ def enable_addon():
     return sys.modules[ADDON]
 
 
+def selected(tests):
+    """The (name, function) pairs whose name holds the word given as `-k WORD` after Blender's `--`
+    (all of them without it)."""
+    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    if "-k" not in argv:
+        return tests
+    word = argv[argv.index("-k") + 1]
+    return [(n, f) for n, f in tests if word in n]
+
+
 def enable_rigify():
     addon_utils.enable("rigify", default_set=True, handle_error=None)
     assert addon_utils.check("rigify")[1], "Rigify did not load"

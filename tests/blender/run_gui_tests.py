@@ -282,11 +282,7 @@ def gui_opening_another_file_during_a_run_stops_it():
 
 def collect():
     tests = [(n, f) for n, f in globals().items() if n.startswith("gui_") and callable(f)]
-    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-    if "-k" in argv:
-        word = argv[argv.index("-k") + 1]
-        tests = [(n, f) for n, f in tests if word in n]
-    return tests
+    return sup.selected(tests)
 
 
 def run_all():

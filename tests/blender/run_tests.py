@@ -49,11 +49,8 @@ def collect():
     for path in sorted(glob.glob(os.path.join(here, "test_*.py"))):
         module = importlib.import_module(os.path.splitext(os.path.basename(path))[0])
         tests += [(n, f) for n, f in sorted(vars(module).items()) if n.startswith("test_") and callable(f)]
-    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-    if "-k" in argv:
-        word = argv[argv.index("-k") + 1]
-        tests = [(n, f) for n, f in tests if word in n]
-    return tests
+    import addon_support
+    return addon_support.selected(tests)
 
 
 def main():
