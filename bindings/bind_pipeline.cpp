@@ -12,13 +12,15 @@ namespace hitmm::py_bind {
 
 namespace {
 
-SamplingOptions sampling(int64_t iterations, double cfg_tmt, double cfg_trt, double temperature, int64_t top_k) {
+SamplingOptions sampling(int64_t iterations, double cfg_tmt, double cfg_trt, double temperature, int64_t top_k,
+                         double choice_noise) {
   SamplingOptions s;
   s.iterations = iterations;
   s.cfg_tmt = cfg_tmt;
   s.cfg_trt = cfg_trt;
   s.temperature = temperature;
   s.top_k = top_k;
+  s.choice_noise = choice_noise;
   return s;
 }
 
@@ -48,14 +50,14 @@ void bind_pipeline(py::module_& m) {
           "generate",
           [](const Pipeline& p, const std::string& text, int64_t frames, double seconds, uint64_t seed,
              int64_t variations, int64_t iterations, double cfg_tmt, double cfg_trt, double temperature,
-             int64_t top_k, const py::object& progress) {
+             int64_t top_k, double choice_noise, const py::object& progress) {
             GenerateOptions o;
             o.text = text;
             o.frames = frames;
             o.seconds = seconds;
             o.seed = seed;
             o.variations = variations;
-            o.sampling = sampling(iterations, cfg_tmt, cfg_trt, temperature, top_k);
+            o.sampling = sampling(iterations, cfg_tmt, cfg_trt, temperature, top_k, choice_noise);
             auto callback = progress_of(progress);
             GenerateResult r;
             {
@@ -66,19 +68,19 @@ void bind_pipeline(py::module_& m) {
           },
           py::arg("text"), py::arg("frames"), py::arg("seconds"), py::arg("seed"), py::arg("variations"),
           py::arg("iterations"), py::arg("cfg_tmt"), py::arg("cfg_trt"), py::arg("temperature"),
-          py::arg("top_k"), py::arg("progress"), "-> ([Interaction], [warning])")
+          py::arg("top_k"), py::arg("choice_noise"), py::arg("progress"), "-> ([Interaction], [warning])")
       .def(
           "edit",
           [](const Pipeline& p, const Interaction& source, const std::string& text, int64_t start, int64_t end,
              const std::string& persons, uint64_t seed, int64_t iterations, double cfg_tmt, double cfg_trt,
-             double temperature, int64_t top_k, const py::object& progress) {
+             double temperature, int64_t top_k, double choice_noise, const py::object& progress) {
             EditOptions o;
             o.text = text;
             o.start = start;
             o.end = end;
             o.persons = parse_edit_persons(persons);
             o.seed = seed;
-            o.sampling = sampling(iterations, cfg_tmt, cfg_trt, temperature, top_k);
+            o.sampling = sampling(iterations, cfg_tmt, cfg_trt, temperature, top_k, choice_noise);
             auto callback = progress_of(progress);
             GenerateResult r;
             {
@@ -89,7 +91,7 @@ void bind_pipeline(py::module_& m) {
           },
           py::arg("interaction"), py::arg("text"), py::arg("start"), py::arg("end"), py::arg("persons"),
           py::arg("seed"), py::arg("iterations"), py::arg("cfg_tmt"), py::arg("cfg_trt"), py::arg("temperature"),
-          py::arg("top_k"), py::arg("progress"), "-> ([Interaction], [warning])")
+          py::arg("top_k"), py::arg("choice_noise"), py::arg("progress"), "-> ([Interaction], [warning])")
       .def_property_readonly("fps", &Pipeline::fps)
       .def_property_readonly("min_frames", &Pipeline::min_frames)
       .def_property_readonly("max_frames", &Pipeline::max_frames)

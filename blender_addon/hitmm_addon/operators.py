@@ -132,7 +132,7 @@ class HITMM_OT_generate(_ModelJob, bpy.types.Operator):
         model_dir = _model_dir(context)
         args = dict(seconds=None if s.automatic_length else s.seconds, seed=s.seed, variations=s.variations,
                     iterations=s.iterations, cfg_tmt=s.cfg_tmt, cfg_trt=s.cfg_trt,
-                    temperature=s.temperature, top_k=s.top_k)
+                    temperature=s.temperature, top_k=s.top_k, choice_noise=s.choice_noise)
         return lambda progress: native.get_model(model_dir).generate(prompt, progress=progress, **args)
 
     def finish(self, context, result):
@@ -186,7 +186,7 @@ class HITMM_OT_edit(_ModelJob, bpy.types.Operator):
         self._base, self._range, self._persons = take.name, (start, end), EDIT_PERSONS[s.edit_persons]
         model_dir = _model_dir(context)
         args = dict(persons=s.edit_persons, seed=s.seed, iterations=s.iterations, cfg_tmt=s.cfg_tmt,
-                    cfg_trt=s.cfg_trt, temperature=s.temperature, top_k=s.top_k)
+                    cfg_trt=s.cfg_trt, temperature=s.temperature, top_k=s.top_k, choice_noise=s.choice_noise)
         return lambda progress: native.get_model(model_dir).edit(inter, prompt, start, end, progress=progress, **args)
 
     def finish(self, context, result):

@@ -72,6 +72,8 @@ class HITMM_PG_scene(bpy.types.PropertyGroup):
                            description="Classifier-free guidance of the residual tokens")
     temperature: FloatProperty(name="Temperature", default=1.0, min=0.01, max=5.0)
     top_k: IntProperty(name="Top-k", default=0, min=0, description="Sample among the k likeliest tokens (0: all)")
+    choice_noise: FloatProperty(name="Choice noise", default=0.0, min=0.0, max=50.0,
+                                description="Randomness in which decoded tokens are kept first (0: the surest)")
     person1: PointerProperty(name="Person 1", type=bpy.types.Object, poll=_is_armature,
                              description="Armature that plays the first person (the one who initiates)")
     person2: PointerProperty(name="Person 2", type=bpy.types.Object, poll=_is_armature,

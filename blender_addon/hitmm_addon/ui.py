@@ -145,6 +145,7 @@ class HITMM_PT_advanced(_Sidebar, bpy.types.Panel):
         col = self.layout.column(align=True)
         col.prop(s, "temperature")
         col.prop(s, "top_k")
+        col.prop(s, "choice_noise")
 
 
 classes = (HITMM_UL_takes, HITMM_UL_mapping, HITMM_PT_main, HITMM_PT_characters, HITMM_PT_takes,

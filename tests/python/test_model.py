@@ -32,6 +32,19 @@ def test_same_seed_same_interaction_and_variations_differ(model):
     assert not np.array_equal(many[0].joints, many[1].joints)
 
 
+def test_choice_noise_is_seeded_and_reorders_the_decoding(model):
+    text = "a person waves and the other waves back"
+    plain = model.generate(text, frames=60, seed=4)
+    noisy = model.generate(text, frames=60, seed=4, choice_noise=4.0)
+    again = model.generate(text, frames=60, seed=4, choice_noise=4.0)
+    assert np.array_equal(noisy.joints, again.joints)
+    assert not np.array_equal(noisy.joints, plain.joints)
+    edited = model.edit(plain, text, 15, 45, seed=1, choice_noise=4.0)
+    assert np.array_equal(edited.joints[:, :15], plain.joints[:, :15])
+    with pytest.raises(ValueError, match="choice_noise"):
+        model.generate(text, frames=60, choice_noise=-1.0)
+
+
 def test_bad_arguments_raise_value_error_naming_them(model):
     with pytest.raises(ValueError, match="text"):
         model.generate("")

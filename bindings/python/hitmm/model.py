@@ -43,7 +43,7 @@ class Model:
     def generate(self, text: str, seconds: Optional[float] = None, frames: Optional[int] = None,
                  seed: int = 0, variations: int = 1, iterations: int = 12, cfg_tmt: float = 2.0,
                  cfg_trt: float = 4.0, temperature: float = 1.0, top_k: int = 0,
-                 progress: Progress = None) -> Union["_hitmm.Interaction", List["_hitmm.Interaction"]]:
+                 choice_noise: float = 0.0, progress: Progress = None) -> Union["_hitmm.Interaction", List["_hitmm.Interaction"]]:
         """A two-person interaction from a sentence. Give seconds or frames (30 fps), or neither to
         let the model choose the length from the text. variations > 1 returns a list.
         progress(fraction, stage) may return False to cancel (raises hitmm.Cancelled).
@@ -52,7 +52,7 @@ class Model:
             raise ValueError("give seconds or frames, not both")
         result, notes = self._pipeline.generate(
             text, int(frames or 0), float(seconds or 0.0), int(seed), int(variations), int(iterations),
-            float(cfg_tmt), float(cfg_trt), float(temperature), int(top_k), progress)
+            float(cfg_tmt), float(cfg_trt), float(temperature), int(top_k), float(choice_noise), progress)
         for note in notes:
             warnings.warn(note, stacklevel=2)
         return result[0] if variations == 1 else result
@@ -60,13 +60,13 @@ class Model:
     def edit(self, interaction: "_hitmm.Interaction", text: str, start: int, end: int,
              persons: str = "both", seed: int = 0, iterations: int = 12, cfg_tmt: float = 2.0,
              cfg_trt: float = 4.0, temperature: float = 1.0, top_k: int = 0,
-             progress: Progress = None) -> "_hitmm.Interaction":
+             choice_noise: float = 0.0, progress: Progress = None) -> "_hitmm.Interaction":
         """Regenerates frames [start, end) of an interaction for `text`; persons is "both",
         "first" or "second" (the other person is kept). Frames outside the region are returned
         unchanged."""
         result, notes = self._pipeline.edit(
             interaction, text, int(start), int(end), persons, int(seed), int(iterations),
-            float(cfg_tmt), float(cfg_trt), float(temperature), int(top_k), progress)
+            float(cfg_tmt), float(cfg_trt), float(temperature), int(top_k), float(choice_noise), progress)
         for note in notes:
             warnings.warn(note, stacklevel=2)
         return result[0]
