@@ -139,8 +139,7 @@ class HITMM_OT_generate(_ModelJob, bpy.types.Operator):
         results = result if isinstance(result, (list, tuple)) else [result]
         scene = context.scene
         first = len(scene.hitmm.takes)
-        for inter in results:
-            scene_takes.add_generated(scene, inter)
+        scene_takes.add_generated_all(scene, results)
         scene.hitmm.active_take = first
         return f"Generated {len(results)} take{'s' if len(results) > 1 else ''} of '{takes.short(results[0].text)}'"
 

@@ -178,6 +178,29 @@ def add_generated(scene, inter, first_frame=None):
     return write_take(scene, inter, label, solved, scene.frame_start if first_frame is None else first_frame)
 
 
+def add_generated_all(scene, inters):
+    """Adds every interaction as a take, or none: when one fails, the takes this call added are
+    dropped and the characters, the frame range, the fps and the active take are as before."""
+    s = scene.hitmm
+    first = len(s.takes)
+    shown = [(obj, obj.animation_data.action if obj.animation_data else None)
+             for obj in characters(scene) if obj is not None]
+    frames = (scene.frame_start, scene.frame_end, scene.render.fps, s.active_take)
+    try:
+        return [add_generated(scene, inter) for inter in inters]
+    except Exception:
+        while len(s.takes) > first:
+            _drop_take(scene, len(s.takes) - 1)
+        for obj, action in shown:
+            if obj.animation_data:
+                obj.animation_data.action = action
+        scene.frame_start, scene.frame_end, scene.render.fps = frames[:3]
+        s.active_take_silent = True
+        s.active_take = frames[3]
+        s.active_take_silent = False
+        raise
+
+
 def add_edit(scene, base, inter, persons, start, end):
     """An edit of take `base` as a new pending take '<base> take N'; the base is left untouched."""
     if inter.n_frames != base.n_frames:
@@ -209,24 +232,29 @@ def accept(scene, take):
     take.pending = False
 
 
+def _drop_take(scene, i):
+    """Removes take i with its interaction and the actions no other take uses."""
+    s = scene.hitmm
+    take = s.takes[i]
+    others = {a for j, t in enumerate(s.takes) if j != i for a in (t.action1, t.action2)}
+    for name in (take.action1, take.action2):
+        action = bpy.data.actions.get(name)
+        if action is not None and name not in others:
+            bpy.data.actions.remove(action)
+    if bpy.data.texts.get(take.interaction):
+        bpy.data.texts.remove(bpy.data.texts[take.interaction])
+    s.takes.remove(i)
+
+
 def revert(scene, take):
     """Drops a pending take (its own actions and interaction) and shows the take it came from."""
     i, _ = find_take(scene, take.name)
     base_name = take.base
     _, base = find_take(scene, base_name)
-    others = {t.action1 for t in scene.hitmm.takes if t != take} | {t.action2 for t in scene.hitmm.takes if t != take}
-    mine = [take.action1, take.action2]
-    text = take.interaction
     if base is not None:
         show_take(scene, base)
-    for name in mine:
-        action = bpy.data.actions.get(name)
-        if action is not None and name not in others:
-            bpy.data.actions.remove(action)
-    if bpy.data.texts.get(text):
-        bpy.data.texts.remove(bpy.data.texts[text])
+    _drop_take(scene, i)
     s = scene.hitmm
-    s.takes.remove(i)
     s.active_take_silent = True
     shown = find_take(scene, base_name)[0]
     s.active_take = shown if shown >= 0 else len(s.takes) - 1

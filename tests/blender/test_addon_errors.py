@@ -65,6 +65,34 @@ def test_addon_reports_a_model_error_and_changes_nothing():
     assert scene.hitmm.status.startswith("Failed")
 
 
+def test_addon_a_later_variation_that_fails_leaves_no_take_of_its_run():
+    """Three variations, the second cannot be written: the first is taken back too, and the
+    take shown before the run is on the characters again."""
+    scene = ready_scene()
+    assert bpy.ops.hitmm.generate() == {'FINISHED'}
+    inter = sup.cmu_interaction("two people shake hands")
+    sup.use_model(sup.StandInModel(generate=[inter, inter, inter]))
+    scene.hitmm.variations = 3
+    module = sys.modules[sup.ADDON + ".scene_takes"]
+    real, calls = module.write_take, []
+
+    def second_fails(*args, **kwargs):
+        calls.append(1)
+        if len(calls) == 2:
+            raise RuntimeError("stand-in: the second take could not be written")
+        return real(*args, **kwargs)
+
+    before, state = sup.counts(), sup.scene_state()
+    module.write_take = second_fails
+    try:
+        sup.expect_error(bpy.ops.hitmm.generate, "second take could not be written")
+    finally:
+        module.write_take = real
+    assert len(calls) == 2
+    assert sup.counts() == before
+    sup.assert_same_state(sup.scene_state(), state, "after the failed run")
+
+
 def test_addon_reports_an_edit_without_a_range_and_changes_nothing():
     scene = ready_scene()
     assert bpy.ops.hitmm.generate() == {'FINISHED'}
