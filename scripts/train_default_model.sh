@@ -20,25 +20,29 @@ mkdir -p "$run"
 sets=(--data "$data/synth" --data "$data/cmu")
 note="data: hitmm synth --clips ${HITMM_SYNTH_CLIPS:-4000} --seed ${HITMM_SYNTH_SEED:-1} + CMU 20_07/21_07"
 
+ranks=${HITMM_RANKS:-$(nproc 2>/dev/null || echo 1)}
+on_ranks() {  # hitmm arguments...: one process per rank, each single-threaded when there are several
+  local port=$((29500 + RANDOM % 400)) pids=() r
+  for r in $(seq 1 $((ranks - 1))); do
+    RANK=$r WORLD_SIZE=$ranks MASTER_PORT=$port HITMM_NUM_THREADS=1 "$hitmm" "$@" --quiet &
+    pids+=($!)
+  done
+  RANK=0 WORLD_SIZE=$ranks MASTER_PORT=$port HITMM_NUM_THREADS=$(( ranks > 1 ? 1 : $(nproc 2>/dev/null || echo 1) )) "$hitmm" "$@"
+  for r in "${pids[@]}"; do wait "$r"; done
+}
 if [ ! -f "$run/tokenizer.ckpt" ]; then
+  # One process: the same recipe on two ranks ended at 32.7 mm against 26.0 (tokenizer_loss_weights.md).
   "$hitmm" train tokenizer --config default "${sets[@]}" --eval-data "$data/cmu" --out "$run/tokenizer_run" \
-    --steps 8000 --batch 128 --lr 1e-3 --warmup 300 --eval-every 1000 --eval-clips 100 \
+    --steps 4600 --batch 128 --lr 1e-3 --warmup 300 --eval-every 1000 --eval-clips 100 \
     --max-minutes "${HITMM_MIN_TOKENIZER:-60}" --resume
   cp "$run/tokenizer_run/tokenizer.ckpt" "$run/tokenizer.ckpt"
   cp "$run/tokenizer_run/tokenizer_eval.json" "$run/tokenizer_eval.json"
 fi
-ranks=${HITMM_RANKS:-$(nproc 2>/dev/null || echo 1)}
 stage() {  # stage name, output file, options...
-  local name=$1 out=$2 port=$((29500 + RANDOM % 400)) pids=() r
+  local name=$1 out=$2
   shift 2
   [ -f "$run/$out" ] && return 0
-  local args=(train "$name" "${sets[@]}" --model "$run" --note "$note" --resume "$@")
-  for r in $(seq 1 $((ranks - 1))); do
-    RANK=$r WORLD_SIZE=$ranks MASTER_PORT=$port HITMM_NUM_THREADS=1 "$hitmm" "${args[@]}" --quiet &
-    pids+=($!)
-  done
-  RANK=0 WORLD_SIZE=$ranks MASTER_PORT=$port HITMM_NUM_THREADS=$(( ranks > 1 ? 1 : $(nproc 2>/dev/null || echo 1) )) "$hitmm" "${args[@]}"
-  for r in "${pids[@]}"; do wait "$r"; done
+  on_ranks train "$name" "${sets[@]}" --model "$run" --note "$note" --resume "$@"
 }
 # Whole clips (--crop-tokens 0): generation asks for up to 10 s, so every position is trained.
 stage tmt tmt.ckpt --steps 4000 --batch 64 --lr 8e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 \

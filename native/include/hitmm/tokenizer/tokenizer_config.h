@@ -37,14 +37,19 @@ struct QuantizerConfig {
   void validate() const;
 };
 
-// Loss weights; the terms are defined in tokenizer_losses.h.
+// Loss weights; the terms are defined in tokenizer_losses.h. The four auxiliary terms are L1 in
+// units far smaller than the features' (a velocity std is a few mm per frame), so their gradients
+// do not shrink as the reconstruction improves and, at weight 0.5, they swamped it: on this CPU's
+// 60-minute budget the default config reached 61 mm MPJPE (57 mm of it pose) with 0.5 and 26 mm
+// (19 mm pose) with 0.01; at step 500, 0.05 gave 71 mm, 0.5 on foot contact and bone length
+// alone 135 mm, the reconstruction alone 52 mm (README, "Training the tokenizer").
 struct LossConfig {
   double reconstruction = 1.0;  // smooth L1 on normalised features
   double commitment = 0.02;     // beta: MSE(latent, sg(quantized))
-  double velocity = 0.5;        // position differences vs ground truth, in velocity-std units
-  double foot_contact = 0.5;    // foot joint speed where the ground-truth contact is 1
-  double bone_length = 0.5;     // bone lengths vs ground truth, in position-std units
-  double trajectory = 0.5;      // integrated pelvis X/Z path vs ground truth, position-std units
+  double velocity = 0.01;       // position differences vs ground truth, in velocity-std units
+  double foot_contact = 0.01;   // foot joint speed where the ground-truth contact is 1
+  double bone_length = 0.01;    // bone lengths vs ground truth, in position-std units
+  double trajectory = 0.01;     // integrated pelvis X/Z path vs ground truth, position-std units
 
   void validate() const;
 };
