@@ -89,11 +89,30 @@ def _frames_of(action, n):
     return first + np.arange(n)
 
 
+def _shown_actions(objs):
+    """[(obj, the action on it or None)]: what _put_back restores."""
+    return [(obj, obj.animation_data.action if obj.animation_data else None) for obj in objs]
+
+
+def _put_back(shown):
+    for obj, action in shown:
+        if obj.animation_data:
+            obj.animation_data.action = action
+
+
+def _select_silently(scene, i):
+    """Makes take i the active one without the list's update switching the characters' actions."""
+    s = scene.hitmm
+    s.active_take_silent = True
+    s.active_take = i
+    s.active_take_silent = False
+
+
 def _write_actions(inter, label, solved, first_frame, base=None, edit=None):
     """{person: action} written for the solved persons; on failure none stays and each
     character keeps the action it had."""
     written = {}
-    previous = [(obj, obj.animation_data.action if obj.animation_data else None) for _, obj, _, _ in solved]
+    previous = _shown_actions(obj for _, obj, _, _ in solved)
     try:
         for p, obj, rig, pose in solved:
             chans = keyframes.channels(rig, pose)
@@ -107,9 +126,7 @@ def _write_actions(inter, label, solved, first_frame, base=None, edit=None):
             if obj.hitmm_preset == "RIGIFY_FK":
                 keyframes.set_switches(obj, bone_names.RIGIFY_FK_SWITCHES)
     except Exception:
-        for obj, action in previous:
-            if obj.animation_data:
-                obj.animation_data.action = action
+        _put_back(previous)
         for action in written.values():
             bpy.data.actions.remove(action)
         raise
@@ -140,9 +157,7 @@ def write_take(scene, inter, label, solved, first_frame, base=None, edit=None):
         take.base = base.name
         take.pending = True
         take.edit_start, take.edit_end = edit
-    s.active_take_silent = True
-    s.active_take = len(s.takes) - 1
-    s.active_take_silent = False
+    _select_silently(scene, len(s.takes) - 1)
     show_take(scene, take)
     scene.frame_start, scene.frame_end = first_frame, first_frame + inter.n_frames - 1
     scene.render.fps = int(round(inter.fps))
@@ -183,21 +198,16 @@ def add_generated_all(scene, inters):
     dropped and the characters, the frame range, the fps and the active take are as before."""
     s = scene.hitmm
     first = len(s.takes)
-    shown = [(obj, obj.animation_data.action if obj.animation_data else None)
-             for obj in characters(scene) if obj is not None]
-    frames = (scene.frame_start, scene.frame_end, scene.render.fps, s.active_take)
+    shown = _shown_actions(obj for obj in characters(scene) if obj is not None)
+    frames, active = (scene.frame_start, scene.frame_end, scene.render.fps), s.active_take
     try:
         return [add_generated(scene, inter) for inter in inters]
     except Exception:
         while len(s.takes) > first:
             _drop_take(scene, len(s.takes) - 1)
-        for obj, action in shown:
-            if obj.animation_data:
-                obj.animation_data.action = action
-        scene.frame_start, scene.frame_end, scene.render.fps = frames[:3]
-        s.active_take_silent = True
-        s.active_take = frames[3]
-        s.active_take_silent = False
+        _put_back(shown)
+        scene.frame_start, scene.frame_end, scene.render.fps = frames
+        _select_silently(scene, active)
         raise
 
 
@@ -254,8 +264,5 @@ def revert(scene, take):
     if base is not None:
         show_take(scene, base)
     _drop_take(scene, i)
-    s = scene.hitmm
-    s.active_take_silent = True
     shown = find_take(scene, base_name)[0]
-    s.active_take = shown if shown >= 0 else len(s.takes) - 1
-    s.active_take_silent = False
+    _select_silently(scene, shown if shown >= 0 else len(scene.hitmm.takes) - 1)

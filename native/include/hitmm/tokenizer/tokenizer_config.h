@@ -41,8 +41,8 @@ struct QuantizerConfig {
 // units far smaller than the features' (a velocity std is a few mm per frame), so their gradients
 // do not shrink as the reconstruction improves and, at weight 0.5, they swamped it: on this CPU's
 // 60-minute budget the default config reached 61 mm MPJPE (57 mm of it pose) with 0.5 and 26 mm
-// (19 mm pose) with 0.01; at step 500, 0.05 gave 71 mm, 0.5 on foot contact and bone length
-// alone 135 mm, the reconstruction alone 52 mm (README, "Training the tokenizer").
+// (19 mm pose) with 0.01; at step 500, 0.05 gave 71 mm and the reconstruction alone 52 mm
+// (bench/results/tokenizer_loss_weights.md).
 struct LossConfig {
   double reconstruction = 1.0;  // smooth L1 on normalised features
   double commitment = 0.02;     // beta: MSE(latent, sg(quantized))
