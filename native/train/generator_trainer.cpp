@@ -235,11 +235,15 @@ uint64_t step_seed(uint64_t seed, int64_t step) {
   return seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(step) * 0xBF58476D1CE4E5B9ull + 1;
 }
 
-// Adds this stage's run to recipe.json and writes the manifest when every stage file exists.
-void update_manifest(const GeneratorTrainOptions& o, const Json& run) {
+// Adds this stage's run and the tokenizer's (its checkpoint's metadata and config) to recipe.json
+// and writes the manifest when every stage file exists.
+void update_manifest(const GeneratorTrainOptions& o, const Json& run, const LoadedTokenizer& tokenizer) {
   const std::string recipe_path = in_dir(o.model_dir, "recipe.json");
   Json recipe = fs::exists(recipe_path) ? Json::parse(read_file(recipe_path)) : Json::object();
   recipe[stage_name(o.stage)] = run;
+  Json tokenizer_run = Json::parse(tokenizer.metadata_json);
+  tokenizer_run["config"] = Json::parse(tokenizer.config.to_json());
+  recipe["tokenizer"] = tokenizer_run;
   if (!o.recipe_note.empty()) recipe["note"] = o.recipe_note;
   write_file_atomic(recipe_path, recipe.dump(2) + "\n");
   for (const char* f : {"tokenizer.ckpt", "text_encoder.pt", "tmt.ckpt", "trt.ckpt", "length.ckpt", "placement.ckpt"}) {
@@ -372,7 +376,7 @@ GeneratorTrainResult train_generator_stage(const GeneratorTrainOptions& o) {
   Json run = {{"run", identity}, {"steps_done", step}, {"finished", result.finished},
               {"seconds", result.seconds}, {"last_loss", result.last_loss}};
   stage.save(run.dump());
-  update_manifest(o, run);
+  update_manifest(o, run, tokenizer);
   return result;
 }
 

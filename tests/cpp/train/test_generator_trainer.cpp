@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
 #include <torch/torch.h>
 
 #include "hitmm/model/stage_files.h"
@@ -67,6 +68,11 @@ TEST(GeneratorTrainer, EveryStageResumesExactlyAndTheFolderLoads) {
   expect_same_weights(*load_placement_estimator(in(whole, "placement.ckpt")),
                       *load_placement_estimator(in(split, "placement.ckpt")), "placement");
   ASSERT_TRUE(fs::exists(in(whole, "manifest.json")));
+  const auto recipe = nlohmann::json::parse(read_file(in(whole, "manifest.json")))["recipe"];
+  for (const char* stage : {"tokenizer", "tmt", "trt", "length"}) EXPECT_TRUE(recipe.contains(stage)) << stage;
+  EXPECT_EQ(recipe["tmt"]["steps_done"], 6);
+  EXPECT_EQ(recipe["tokenizer"]["config"]["conv"]["width"], 16);  // tokenizer_only_model's
+  EXPECT_EQ(recipe["tokenizer"]["config"]["quantizer"]["n_layers"], 3);
   GenerateOptions g;
   g.text = "two people wave";
   g.frames = 40;
