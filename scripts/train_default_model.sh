@@ -31,7 +31,7 @@ on_ranks() {  # hitmm arguments...: one process per rank, each single-threaded w
   for r in "${pids[@]}"; do wait "$r"; done
 }
 if [ ! -f "$run/tokenizer.ckpt" ]; then
-  # One process: the same recipe on two ranks ended at 32.7 mm against 26.0 (tokenizer_loss_weights.md).
+  # One process: the same recipe on two ranks ended at 32.7 mm against 26.0 (weights 0.01 each; tokenizer_loss_weights.md).
   "$hitmm" train tokenizer --config default "${sets[@]}" --eval-data "$data/cmu" --out "$run/tokenizer_run" \
     --steps 4600 --batch 128 --lr 1e-3 --warmup 300 --eval-every 1000 --eval-clips 100 \
     --max-minutes "${HITMM_MIN_TOKENIZER:-60}" --resume

@@ -41,7 +41,8 @@ struct QuantizerConfig {
 // units far smaller than the features' (a velocity std is a few mm per frame), so their gradients
 // do not shrink as the reconstruction improves and, at weight 0.5, they swamped it: on this CPU's
 // 60-minute budget the default config reached 61 mm MPJPE (57 mm of it pose) with 0.5 and 26 mm
-// (19 mm pose) with 0.01; at step 500, 0.05 gave 71 mm and the reconstruction alone 52 mm
+// (19 mm pose) with 0.01; at step 500, 0.05 gave 71 mm and the reconstruction alone 52 mm. The
+// trajectory term at 0.03 (the others 0.01) took the pelvis drift down: 24.1 mm (19.6 mm pose)
 // (bench/results/tokenizer_loss_weights.md).
 struct LossConfig {
   double reconstruction = 1.0;  // smooth L1 on normalised features
@@ -49,7 +50,7 @@ struct LossConfig {
   double velocity = 0.01;       // position differences vs ground truth, in velocity-std units
   double foot_contact = 0.01;   // foot joint speed where the ground-truth contact is 1
   double bone_length = 0.01;    // bone lengths vs ground truth, in position-std units
-  double trajectory = 0.01;     // integrated pelvis X/Z path vs ground truth, position-std units
+  double trajectory = 0.03;     // integrated pelvis X/Z path vs ground truth, position-std units
 
   void validate() const;
 };
