@@ -241,7 +241,8 @@ void update_manifest(const GeneratorTrainOptions& o, const Json& run, const Load
   const std::string recipe_path = in_dir(o.model_dir, "recipe.json");
   Json recipe = fs::exists(recipe_path) ? Json::parse(read_file(recipe_path)) : Json::object();
   recipe[stage_name(o.stage)] = run;
-  Json tokenizer_run = Json::parse(tokenizer.metadata_json);
+  Json tokenizer_run = Json::parse(tokenizer.metadata_json, nullptr, false);
+  if (!tokenizer_run.is_object()) tokenizer_run = Json::object();
   tokenizer_run["config"] = Json::parse(tokenizer.config.to_json());
   recipe["tokenizer"] = tokenizer_run;
   if (!o.recipe_note.empty()) recipe["note"] = o.recipe_note;

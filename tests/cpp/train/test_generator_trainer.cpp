@@ -12,6 +12,7 @@
 #include "hitmm/motion/errors.h"
 #include "hitmm/sample/pipeline.h"
 #include "hitmm/sample/random_model.h"
+#include "hitmm/tokenizer/tokenizer_checkpoint.h"
 #include "hitmm/train/generator_trainer.h"
 #include "train_test_support.h"
 
@@ -49,6 +50,11 @@ void expect_same_weights(const torch::nn::Module& a, const torch::nn::Module& b,
 
 TEST(GeneratorTrainer, EveryStageResumesExactlyAndTheFolderLoads) {
   const auto whole = test::tokenizer_only_model("gen_whole"), split = test::tokenizer_only_model("gen_split");
+  const std::string whole_tokenizer = (fs::path(whole) / "tokenizer.ckpt").string();
+  {  // as a trained tokenizer's: metadata the recipe must carry
+    auto t = load_tokenizer(whole_tokenizer);
+    save_tokenizer(whole_tokenizer, t.model, t.normalizer.to_json(), R"({"steps_done": 7})");
+  }
   for (auto stage : {GeneratorStage::tmt, GeneratorStage::trt, GeneratorStage::length}) {
     auto r = train_generator_stage(options(stage, whole));
     EXPECT_TRUE(r.finished);
@@ -69,10 +75,11 @@ TEST(GeneratorTrainer, EveryStageResumesExactlyAndTheFolderLoads) {
                       *load_placement_estimator(in(split, "placement.ckpt")), "placement");
   ASSERT_TRUE(fs::exists(in(whole, "manifest.json")));
   const auto recipe = nlohmann::json::parse(read_file(in(whole, "manifest.json")))["recipe"];
-  for (const char* stage : {"tokenizer", "tmt", "trt", "length"}) EXPECT_TRUE(recipe.contains(stage)) << stage;
-  EXPECT_EQ(recipe["tmt"]["steps_done"], 6);
-  EXPECT_EQ(recipe["tokenizer"]["config"]["conv"]["width"], 16);  // tokenizer_only_model's
-  EXPECT_EQ(recipe["tokenizer"]["config"]["quantizer"]["n_layers"], 3);
+  for (const char* stage : {"tokenizer", "tmt", "trt", "length"}) ASSERT_TRUE(recipe.contains(stage)) << stage;
+  EXPECT_EQ(recipe.at("tmt").at("steps_done"), 6);
+  EXPECT_EQ(recipe.at("tokenizer").at("steps_done"), 7);
+  EXPECT_EQ(recipe.at("tokenizer").at("config").at("conv").at("width"), 16);  // tokenizer_only_model's
+  EXPECT_EQ(recipe.at("tokenizer").at("config").at("quantizer").at("n_layers"), 3);
   GenerateOptions g;
   g.text = "two people wave";
   g.frames = 40;
