@@ -50,10 +50,10 @@ void expect_same_weights(const torch::nn::Module& a, const torch::nn::Module& b,
 
 TEST(GeneratorTrainer, EveryStageResumesExactlyAndTheFolderLoads) {
   const auto whole = test::tokenizer_only_model("gen_whole"), split = test::tokenizer_only_model("gen_split");
-  const std::string whole_tokenizer = (fs::path(whole) / "tokenizer.ckpt").string();
+  auto in = [](const std::string& dir, const char* f) { return (fs::path(dir) / f).string(); };
   {  // as a trained tokenizer's: metadata the recipe must carry
-    auto t = load_tokenizer(whole_tokenizer);
-    save_tokenizer(whole_tokenizer, t.model, t.normalizer.to_json(), R"({"steps_done": 7})");
+    auto t = load_tokenizer(in(whole, "tokenizer.ckpt"));
+    save_tokenizer(in(whole, "tokenizer.ckpt"), t.model, t.normalizer.to_json(), R"({"steps_done": 7})");
   }
   for (auto stage : {GeneratorStage::tmt, GeneratorStage::trt, GeneratorStage::length}) {
     auto r = train_generator_stage(options(stage, whole));
@@ -66,7 +66,6 @@ TEST(GeneratorTrainer, EveryStageResumesExactlyAndTheFolderLoads) {
     rest.resume = true;
     EXPECT_EQ(train_generator_stage(rest).steps_done, 6);
   }
-  auto in = [](const std::string& dir, const char* f) { return (fs::path(dir) / f).string(); };
   expect_same_weights(*load_tmt(in(whole, "tmt.ckpt")), *load_tmt(in(split, "tmt.ckpt")), "tmt");
   expect_same_weights(*load_trt(in(whole, "trt.ckpt")), *load_trt(in(split, "trt.ckpt")), "trt");
   expect_same_weights(*load_length_estimator(in(whole, "length.ckpt")),
