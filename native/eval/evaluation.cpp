@@ -11,10 +11,13 @@
 #include "hitmm/eval/evaluator.h"
 #include "hitmm/eval/evaluator_trainer.h"
 #include "hitmm/motion/errors.h"
+#include "hitmm/model/crossover.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/tokenizer/motion_tokenizer.h"
 #include "hitmm/sample/model_dir.h"
 #include "hitmm/sample/pipeline.h"
+#include "hitmm/sample/residual_sampler.h"
+#include "hitmm/tokenizer/quantizer.h"
 
 namespace hitmm {
 
@@ -101,20 +104,51 @@ struct Series {
   }
 };
 
+struct Reconstruction {
+  at::Tensor features;   // evaluator features [T-1, 516], person 2 placed as in the data
+  at::Tensor joints;     // the decoded joints [2, T, 22, 3]
+  at::Tensor placed;     // evaluator features [T-1, 516], person 2 placed by the placement estimator
+  at::Tensor placed_joints;
+  at::Tensor residuals;  // evaluator features [T-1, 516], the data's base layer, the TRT's residual layers
+  at::Tensor residual_joints;
+};
+
 // A clip through the model's tokenizer and back (no generation): the ceiling the tokens set.
 // Graded like a generated interaction: decoded joints and rotations -> evaluator features.
-// Returns the evaluator features [T-1, 516] and the decoded joints [2, T, 22, 3].
-std::pair<at::Tensor, at::Tensor> reconstruct(const GeneratorModel& m, const at::Tensor& joints,
-                                              const at::Tensor& rotations) {
+// Two ablations split what generation costs: `placed` starts person 2 where the model's placement
+// estimator puts it from the caption and the decoded first frames, as generation does;
+// `residuals` keeps the data's base layer and lets the TRT sample the residual layers.
+Reconstruction reconstruct(const GeneratorModel& m, const at::Tensor& joints, const at::Tensor& rotations,
+                           const std::string& caption, const SamplingOptions& sampling, uint64_t seed) {
   const auto pair = encode_pair(joints, rotations);
   auto features = torch::stack({pair.person1, pair.person2});  // [2, T-1, 262] person 1's frame
   RvqVae tokenizer = m.tokenizer;
-  const auto t = tokenize_motion(tokenizer, m.normalizer, features);
-  auto back = detokenize_motion(tokenizer, m.normalizer, t.tokens, t.starts).narrow(1, 0, features.size(1));
-  const auto a = decode_features(back[0]), b = decode_features(back[1]);
-  auto decoded_joints = torch::stack({a.positions, b.positions});      // [2, T, 22, 3]
-  auto decoded_rotations = torch::stack({a.rotations, b.rotations});   // [2, T, 22, 4]
-  return {evaluator_features(decoded_joints, decoded_rotations), decoded_joints};
+  const auto t = tokenize_motion(tokenizer, m.normalizer, features);  // tokens [2, n, Q]
+  const auto graded = [&](const at::Tensor& tokens, const at::Tensor& starts) {  // starts [2, 2]
+    auto back = detokenize_motion(tokenizer, m.normalizer, tokens, starts).narrow(1, 0, features.size(1));
+    const auto a = decode_features(back[0]), b = decode_features(back[1]);
+    auto decoded_joints = torch::stack({a.positions, b.positions});     // [2, T, 22, 3]
+    auto decoded_rotations = torch::stack({a.rotations, b.rotations});  // [2, T, 22, 4]
+    return std::make_pair(evaluator_features(decoded_joints, decoded_rotations), decoded_joints);
+  };
+  Reconstruction r;
+  std::tie(r.features, r.joints) = graded(t.tokens, t.starts);
+  const auto cond = m.text->encode_tokens(m.text->tokenize({caption}));         // [1, Dt]
+  const auto first = tokenizer->decode(t.tokens).select(1, 0).unsqueeze(0);    // [1, 2, 262] normalised
+  PlacementEstimator placement = m.placement;
+  const auto offset = placement->forward(cond, first)[0];                       // [2]
+  std::tie(r.placed, r.placed_joints) = graded(t.tokens, torch::stack({t.starts[0], t.starts[0] + offset}));
+
+  const int64_t n = t.tokens.size(1);
+  const auto lengths = torch::full({1}, n, torch::kLong);
+  const auto merged = crossover_merge(t.tokens.narrow(0, 0, 1), t.tokens.narrow(0, 1, 1), lengths, -1);  // [1, 2n, Q]
+  Trt trt = m.trt;
+  const auto filled = sample_residual_layers(trt, cond, lengths, merged.select(2, 0), {},
+                                             torch::ones({1, 2 * n}, torch::kBool), sampling,
+                                             seeded_generator(seed));  // [1, 2n, Q]
+  const auto [first_person, second_person] = crossover_split(filled, lengths, -1);  // [1, n, Q] each
+  std::tie(r.residuals, r.residual_joints) = graded(torch::cat({first_person, second_person}), t.starts);
+  return r;
 }
 
 at::Tensor bootstrap(const at::Tensor& x, std::mt19937_64& rng) {
@@ -183,23 +217,37 @@ EvaluationReport evaluate(const EvaluationOptions& o, const EvaluationLog& log) 
   report.repetitions = o.repetitions;
 
   std::mt19937_64 rng(o.seed);
-  MetricsRow gt_row{"Ground Truth"}, recon_row{"Tokenizer reconstruction"}, model_row{"hitmm"};
-  Series gt_series, recon_series, model_series;
-  std::vector<PhysicalMetrics> gt_physics, recon_physics, model_physics;
-  std::vector<at::Tensor> recon_features;
-  for (size_t i : usable) {
-    gt_physics.push_back(measure_physics(clips.joints[i], pipeline.fps()));
-    auto [features, joints] = reconstruct(pipeline.model(), clips.joints[i], clips.rotations[i]);
-    recon_features.push_back(features);
-    recon_physics.push_back(measure_physics(joints, pipeline.fps()));
+  MetricsRow gt_row{"Ground Truth"}, recon_row{"Tokenizer reconstruction"},
+      placed_row{"Reconstruction, estimated placement"}, residual_row{"Data's base layer, TRT's residual layers"},
+      model_row{"hitmm"};
+  Series gt_series, recon_series, placed_series, residual_series, model_series;
+  std::vector<PhysicalMetrics> gt_physics, recon_physics, placed_physics, residual_physics, model_physics;
+  std::vector<at::Tensor> recon_features, placed_features, residual_features;
+  {
+    torch::NoGradGuard no_grad;
+    for (size_t i : usable) {
+      gt_physics.push_back(measure_physics(clips.joints[i], pipeline.fps()));
+      auto r = reconstruct(pipeline.model(), clips.joints[i], clips.rotations[i], clips.captions[i], o.sampling,
+                           clip_seed(o.seed + 3, 0, i));
+      recon_features.push_back(r.features);
+      placed_features.push_back(r.placed);
+      residual_features.push_back(r.residuals);
+      recon_physics.push_back(measure_physics(r.joints, pipeline.fps()));
+      placed_physics.push_back(measure_physics(r.placed_joints, pipeline.fps()));
+      residual_physics.push_back(measure_physics(r.residual_joints, pipeline.fps()));
+    }
   }
-  const auto recon = evaluator->embed_motions(recon_features);  // [N, E]
+  const auto recon = evaluator->embed_motions(recon_features);        // [N, E]
+  const auto placed = evaluator->embed_motions(placed_features);      // [N, E]
+  const auto residuals = evaluator->embed_motions(residual_features);  // [N, E]
 
   for (int64_t r = 0; r < o.repetitions; ++r) {
     Graded g = grade(text, gt, gt, o, rng);
     g.fid = fid(gt, bootstrap(gt, rng));
     gt_series.add(g);
     recon_series.add(grade(text, recon, gt, o, rng));
+    placed_series.add(grade(text, placed, gt, o, rng));
+    residual_series.add(grade(text, residuals, gt, o, rng));
 
     std::vector<at::Tensor> features;
     for (size_t k = 0; k < usable.size(); ++k) {
@@ -242,11 +290,15 @@ EvaluationReport evaluate(const EvaluationOptions& o, const EvaluationLog& log) 
   }
   gt_series.fill(gt_row);
   recon_series.fill(recon_row);
+  placed_series.fill(placed_row);
+  residual_series.fill(residual_row);
   model_series.fill(model_row);
   gt_row.physics = mean_physics(gt_physics);
   recon_row.physics = mean_physics(recon_physics);
+  placed_row.physics = mean_physics(placed_physics);
+  residual_row.physics = mean_physics(residual_physics);
   model_row.physics = mean_physics(model_physics);
-  report.rows = {gt_row, recon_row, model_row};
+  report.rows = {gt_row, recon_row, placed_row, residual_row, model_row};
 
   std::vector<size_t> editable;      // clip indices
   std::vector<int64_t> rows;         // their rows among the usable clips (of text)

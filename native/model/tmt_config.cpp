@@ -98,11 +98,13 @@ TmtConfig TmtConfig::named(const std::string& name) {
 void TrtConfig::validate() const {
   validate_common(*this, "TRT config");
   check_int("TRT config", n_quantizers, 2, 16, "n_quantizers");
+  check_int("TRT config", filled_layers, 0, 15, "filled_layers");
 }
 
 std::string TrtConfig::to_json() const {
   auto j = common_json(*this);
   j["n_quantizers"] = n_quantizers;
+  j["filled_layers"] = filled_layers;
   return j.dump(2);
 }
 
@@ -111,6 +113,7 @@ TrtConfig TrtConfig::from_json(const std::string& text, const std::string& sourc
   FieldReader r(text, source_name, "TRT config");
   read_common(r, c);
   r.integer("n_quantizers", c.n_quantizers);
+  r.integer("filled_layers", c.filled_layers);
   r.finish();
   c.validate();
   return c;
@@ -121,7 +124,14 @@ TrtConfig TrtConfig::paper() {
   c.cond_dim = 512;
   return c;
 }
-TrtConfig TrtConfig::default_config() { return sized<TrtConfig>("default", 128, 2, 4); }
+// Layers 1-2 only: the tokens of layers 3-5 change the evaluator's grade of a reconstruction by
+// 0.003 MM Dist (2.834 with 3 layers, 2.831 with 6), so a small TRT spends its steps on the two
+// that matter.
+TrtConfig TrtConfig::default_config() {
+  auto c = sized<TrtConfig>("default", 128, 2, 4);
+  c.filled_layers = 2;
+  return c;
+}
 
 TrtConfig TrtConfig::named(const std::string& name) {
   if (name == "paper") return paper();

@@ -66,7 +66,7 @@ TrtImpl::TrtImpl(const TrtConfig& config)
 void TrtImpl::set_dropout_seed(uint64_t seed) { dropout_generator_.set_current_seed(seed); }
 
 torch::Tensor TrtImpl::sample_layers(int64_t batch, const at::Generator& generator) const {
-  return at::randint(1, config_.n_quantizers, {batch}, generator, torch::TensorOptions().dtype(torch::kLong));
+  return at::randint(1, config_.top_layer() + 1, {batch}, generator, torch::TensorOptions().dtype(torch::kLong));
 }
 
 torch::Tensor TrtImpl::forward(const torch::Tensor& tokens, const torch::Tensor& layer, const torch::Tensor& lengths,

@@ -22,11 +22,15 @@ at::Tensor sample_residual_layers(Trt& trt, const at::Tensor& cond, const at::Te
   auto editable = editable_in.to(at::kBool) & real;
   auto tokens = at::full({B, L, Q}, -1, at::kLong);                        // [B, L, Q]
   tokens.select(2, 0).copy_(at::where(real, base.to(at::kLong), at::full_like(base, -1, at::kLong)));
+  const int64_t top = trt->config().top_layer();
   for (int64_t q = 1; q < Q; ++q) {
-    auto layer = at::full({B}, q, at::kLong);
-    auto logits = trt->guided_logits(tokens, layer, lengths, cond, options.cfg_trt);  // [B, L, K]
-    auto drawn = sample_codes(logits, options.temperature, options.top_k, generator);
-    auto chosen = known.defined() ? at::where(editable, drawn.codes, known.select(2, q)) : drawn.codes;
+    at::Tensor drawn = at::full({B, L}, -1, at::kLong);  // layers above `top` stay absent
+    if (q <= top) {
+      auto layer = at::full({B}, q, at::kLong);
+      auto logits = trt->guided_logits(tokens, layer, lengths, cond, options.cfg_trt);  // [B, L, K]
+      drawn = sample_codes(logits, options.temperature, options.top_k, generator).codes;
+    }
+    auto chosen = known.defined() ? at::where(editable, drawn, known.select(2, q)) : drawn;
     tokens.select(2, q).copy_(at::where(real, chosen, at::full_like(chosen, -1)));
   }
   return tokens;

@@ -33,9 +33,11 @@ def test_eval_writes_the_table_with_ground_truth_and_intervals(cli, small_data, 
     assert r.returncode == 0, r.stderr
     assert "| Ground Truth |" in r.stdout and "±" in r.stdout
     report = json.loads((tmp_path / "eval.json").read_text())
-    assert [row["name"] for row in report["rows"]] == ["Ground Truth", "Tokenizer reconstruction", "hitmm"]
+    assert [row["name"] for row in report["rows"]] == ["Ground Truth", "Tokenizer reconstruction",
+                                                      "Reconstruction, estimated placement",
+                                                      "Data's base layer, TRT's residual layers", "hitmm"]
     assert report["repetitions"] == 2
-    assert 0.0 <= report["rows"][2]["r_precision_top3"]["mean"] <= 1.0
+    assert 0.0 <= report["rows"][4]["r_precision_top3"]["mean"] <= 1.0
     assert [e["task"] for e in report["editing"]] == ["prefix", "in-between", "suffix"]
     assert (tmp_path / "eval.md").read_text().startswith("Test split: ")
 

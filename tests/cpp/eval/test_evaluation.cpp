@@ -49,10 +49,12 @@ EvaluationOptions small_evaluation() {
 
 TEST(Evaluation, ReportsGroundTruthAndModelRowsWithIntervals) {
   const auto report = evaluate(small_evaluation());
-  ASSERT_EQ(report.rows.size(), 3u);
+  ASSERT_EQ(report.rows.size(), 5u);
   EXPECT_EQ(report.rows[0].name, "Ground Truth");
   EXPECT_EQ(report.rows[1].name, "Tokenizer reconstruction");
-  EXPECT_EQ(report.rows[2].name, "hitmm");
+  EXPECT_EQ(report.rows[2].name, "Reconstruction, estimated placement");
+  EXPECT_EQ(report.rows[3].name, "Data's base layer, TRT's residual layers");
+  EXPECT_EQ(report.rows[4].name, "hitmm");
   EXPECT_EQ(report.repetitions, 2);
   EXPECT_EQ(report.clips, 6);
   for (const auto& row : report.rows) {
@@ -66,10 +68,16 @@ TEST(Evaluation, ReportsGroundTruthAndModelRowsWithIntervals) {
     EXPECT_GE(row.fid.mean, 0.0);
   }
   // A random model's motions are farther from the test set than a resample of the test set is.
-  EXPECT_GT(report.rows[2].fid.mean, report.rows[0].fid.mean);
-  EXPECT_TRUE(report.rows[2].has_mmodality);
+  EXPECT_GT(report.rows[4].fid.mean, report.rows[0].fid.mean);
+  EXPECT_TRUE(report.rows[4].has_mmodality);
   EXPECT_FALSE(report.rows[0].has_mmodality);
   EXPECT_FALSE(report.rows[1].has_mmodality);
+  EXPECT_FALSE(report.rows[2].has_mmodality);
+  EXPECT_FALSE(report.rows[3].has_mmodality);
+  // The (random) placement estimator puts person 2 elsewhere than the data, and the (random) TRT's
+  // residual codes are not the data's: both ablations grade other motions than the reconstruction.
+  EXPECT_NE(report.rows[2].mm_dist.mean, report.rows[1].mm_dist.mean);
+  EXPECT_NE(report.rows[3].mm_dist.mean, report.rows[1].mm_dist.mean);
   ASSERT_EQ(report.edits.size(), 3u);
   EXPECT_EQ(report.edits[0].task, "prefix");
   EXPECT_EQ(report.edits[1].task, "in-between");
@@ -85,7 +93,7 @@ TEST(Evaluation, ReportsGroundTruthAndModelRowsWithIntervals) {
   EXPECT_NE(md.find("Swap rate"), std::string::npos);
   const auto json = nlohmann::json::parse(report.to_json());
   EXPECT_EQ(json["rows"][0]["name"], "Ground Truth");
-  EXPECT_TRUE(json["rows"][2].contains("mmodality"));
+  EXPECT_TRUE(json["rows"][4].contains("mmodality"));
   EXPECT_EQ(json["editing"].size(), 3u);
 }
 
@@ -94,13 +102,16 @@ TEST(Evaluation, SameSeedSameFigures) {
   o.edit_clips = 0;
   o.mm_texts = 0;
   auto a = evaluate(o), b = evaluate(o);
-  EXPECT_EQ(a.rows[2].top3.mean, b.rows[2].top3.mean);
-  EXPECT_EQ(a.rows[2].fid.mean, b.rows[2].fid.mean);
-  EXPECT_EQ(a.rows[2].physics.jitter, b.rows[2].physics.jitter);
+  EXPECT_EQ(a.rows[4].top3.mean, b.rows[4].top3.mean);
+  EXPECT_EQ(a.rows[4].fid.mean, b.rows[4].fid.mean);
+  EXPECT_EQ(a.rows[4].physics.jitter, b.rows[4].physics.jitter);
   EXPECT_EQ(a.rows[1].fid.mean, b.rows[1].fid.mean);
+  EXPECT_EQ(a.rows[3].fid.mean, b.rows[3].fid.mean);  // the TRT's residual layers are seeded too
   EXPECT_TRUE(a.edits.empty());
   o.seed = 1;
-  EXPECT_NE(evaluate(o).rows[2].fid.mean, a.rows[2].fid.mean);
+  const auto c = evaluate(o);
+  EXPECT_NE(c.rows[4].fid.mean, a.rows[4].fid.mean);
+  EXPECT_NE(c.rows[3].fid.mean, a.rows[3].fid.mean);
 }
 
 TEST(Evaluation, BadOptionsAreRefused) {

@@ -49,6 +49,15 @@ TEST(TmtConfig, NamedConfigsValidateAndRoundTripThroughJson) {
   EXPECT_EQ(trt.latent, 384);
   EXPECT_DOUBLE_EQ(trt.cond_drop_prob, 0.2);
   EXPECT_TRUE(TrtConfig::from_json(trt.to_json(), "trt.json") == trt);
+  EXPECT_EQ(trt.top_layer(), 5);  // the paper's TRT fills every residual layer
+  auto small = TrtConfig::named("default");
+  EXPECT_EQ(small.filled_layers, 2);
+  EXPECT_EQ(small.top_layer(), 2);
+  EXPECT_TRUE(TrtConfig::from_json(small.to_json(), "trt.json") == small);
+  // A config written before the field existed fills every layer, as it was trained to.
+  EXPECT_EQ(TrtConfig::from_json(R"({"n_quantizers": 6})", "old.json").top_layer(), 5);
+  EXPECT_EQ(TrtConfig::from_json(R"({"n_quantizers": 3, "filled_layers": 4})", "x.json").top_layer(), 2);
+  expect_invalid([] { TrtConfig::from_json(R"({"filled_layers": -1})", "x.json"); }, "filled_layers");
 }
 
 TEST(Tmt, WeightsAreNamedAsCheckpointKeys) {

@@ -83,6 +83,9 @@ TEST(Trt, PaddingInvarianceAndTargets) {
   auto layers = trt->sample_layers(4000, gen);
   EXPECT_EQ(layers.min().item<int64_t>(), 1);
   EXPECT_EQ(layers.max().item<int64_t>(), 2);
+  auto config = tiny_config();
+  config.filled_layers = 1;
+  EXPECT_TRUE(Trt(config)->sample_layers(400, gen).eq(1).all().item<bool>());  // only the layers it fills
 }
 
 TEST(Trt, BadArgumentsAreInvalidArgumentNamingThem) {

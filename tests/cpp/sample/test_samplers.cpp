@@ -28,9 +28,10 @@ Tmt tiny_tmt() {
   return tmt;
 }
 
-Trt tiny_trt() {
+Trt tiny_trt(int64_t filled_layers = 0) {
   torch::manual_seed(2);
   TrtConfig c;
+  c.filled_layers = filled_layers;
   c.latent = 32;
   c.layers = 1;
   c.heads = 2;
@@ -163,6 +164,26 @@ TEST(ResidualSampler, KnownLayersKeptOutsideTheEditAndPadsAbsent) {
   EXPECT_TRUE(out.masked_select((~real).unsqueeze(-1).expand({2, 10, 3})).eq(-1).all().item<bool>());
   auto fresh = out.narrow(2, 1, 2).masked_select((editable & real).unsqueeze(-1).expand({2, 10, 2}));
   EXPECT_TRUE((fresh.ge(0) & fresh.lt(16)).all().item<bool>());
+}
+
+// A TRT that fills layer 1 only leaves layer 2 absent where it generates and keeps the known
+// codes of every layer elsewhere.
+TEST(ResidualSampler, LayersAboveTheFilledOnesStayAbsent) {
+  c10::InferenceMode guard;
+  auto trt = tiny_trt(1);
+  auto lengths = torch::tensor({5}, torch::kLong);
+  auto base = torch::randint(0, 16, {1, 10}, torch::kLong);
+  auto known = torch::randint(0, 16, {1, 10, 3}, torch::kLong);
+  auto editable = torch::zeros({1, 10}, torch::kBool);
+  editable.narrow(1, 0, 6).fill_(true);
+  auto out = sample_residual_layers(trt, torch::randn({1, 8}), lengths, base, known, editable, {},
+                                    seeded_generator(3));  // [1, 10, 3]
+  auto first = out.select(2, 1).narrow(1, 0, 6), second = out.select(2, 2);
+  EXPECT_TRUE((first.ge(0) & first.lt(16)).all().item<bool>());
+  EXPECT_TRUE(second.narrow(1, 0, 6).eq(-1).all().item<bool>());
+  auto kept = out.narrow(1, 6, 4);  // [1, 4, 3] outside the edit
+  EXPECT_TRUE(kept.select(2, 0).equal(base.narrow(1, 6, 4)));
+  EXPECT_TRUE(kept.narrow(2, 1, 2).equal(known.narrow(1, 6, 4).narrow(2, 1, 2)));
 }
 
 }  // namespace

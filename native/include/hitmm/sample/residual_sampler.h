@@ -1,5 +1,5 @@
-// The residual layers with the TRT: one guided pass per layer q = 1 .. Q - 1, each conditioned
-// on the layers below it (MoMask style).
+// The residual layers with the TRT: one guided pass per layer q = 1 .. top_layer() of its config,
+// each conditioned on the layers below it (MoMask style); layers above stay -1 (absent).
 //   base [B, 2n] (codes at real positions) -> tokens [B, 2n, Q] int64, -1 at pads
 // Where `editable` is false the known codes of every layer are kept (temporal editing).
 #pragma once
