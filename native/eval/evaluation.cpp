@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "hitmm/motion/errors.h"
 #include "hitmm/model/crossover.h"
 #include "hitmm/motion/features.h"
+#include "hitmm/motion/root_relative.h"
 #include "hitmm/tokenizer/motion_tokenizer.h"
 #include "hitmm/sample/model_dir.h"
 #include "hitmm/sample/pipeline.h"
@@ -104,40 +106,45 @@ struct Series {
   }
 };
 
-struct Reconstruction {
-  at::Tensor features;   // evaluator features [T-1, 516], person 2 placed as in the data
-  at::Tensor joints;     // the decoded joints [2, T, 22, 3]
-  at::Tensor placed;     // evaluator features [T-1, 516], person 2 placed by the placement estimator
-  at::Tensor placed_joints;
-  at::Tensor residuals;  // evaluator features [T-1, 516], the data's base layer, the TRT's residual layers
-  at::Tensor residual_joints;
+struct Decoded {
+  at::Tensor features;  // evaluator features [T-1, 516]
+  at::Tensor joints;    // [2, T, 22, 3]
 };
+
+// The rows graded from motions made once per clip, not once per repetition, in report order.
+enum FixedRow : size_t { reconstruction, estimated_placement, trt_residuals, n_fixed_rows };
+constexpr const char* fixed_row_names[n_fixed_rows] = {
+    "Tokenizer reconstruction", "Reconstruction, estimated placement", "Data's base layer, TRT's residual layers"};
 
 // A clip through the model's tokenizer and back (no generation): the ceiling the tokens set.
 // Graded like a generated interaction: decoded joints and rotations -> evaluator features.
-// Two ablations split what generation costs: `placed` starts person 2 where the model's placement
-// estimator puts it from the caption and the decoded first frames, as generation does;
-// `residuals` keeps the data's base layer and lets the TRT sample the residual layers.
-Reconstruction reconstruct(const GeneratorModel& m, const at::Tensor& joints, const at::Tensor& rotations,
-                           const std::string& caption, const SamplingOptions& sampling, uint64_t seed) {
+// Two ablations split what generation costs: `estimated_placement` starts person 2 where the
+// model's placement estimator puts it from the caption and the decoded first frames, as
+// generation does; `trt_residuals` keeps the data's base layer and lets the TRT sample the
+// residual layers.
+std::array<Decoded, n_fixed_rows> reconstruct(const GeneratorModel& m, const at::Tensor& joints,
+                                              const at::Tensor& rotations, const std::string& caption,
+                                              const SamplingOptions& sampling, uint64_t seed) {
   const auto pair = encode_pair(joints, rotations);
   auto features = torch::stack({pair.person1, pair.person2});  // [2, T-1, 262] person 1's frame
   RvqVae tokenizer = m.tokenizer;
   const auto t = tokenize_motion(tokenizer, m.normalizer, features);  // tokens [2, n, Q]
-  const auto graded = [&](const at::Tensor& tokens, const at::Tensor& starts) {  // starts [2, 2]
-    auto back = detokenize_motion(tokenizer, m.normalizer, tokens, starts).narrow(1, 0, features.size(1));
+  // Normalised root-relative features [2, 4n, 262] placed at starts [2, 2] -> graded motion.
+  const auto graded = [&](const at::Tensor& local, const at::Tensor& starts) {
+    auto back = from_root_relative(m.normalizer.denormalize(local), starts.to(torch::kFloat))
+                    .narrow(1, 0, features.size(1));
     const auto a = decode_features(back[0]), b = decode_features(back[1]);
     auto decoded_joints = torch::stack({a.positions, b.positions});     // [2, T, 22, 3]
     auto decoded_rotations = torch::stack({a.rotations, b.rotations});  // [2, T, 22, 4]
-    return std::make_pair(evaluator_features(decoded_joints, decoded_rotations), decoded_joints);
+    return Decoded{evaluator_features(decoded_joints, decoded_rotations), decoded_joints};
   };
-  Reconstruction r;
-  std::tie(r.features, r.joints) = graded(t.tokens, t.starts);
-  const auto cond = m.text->encode_tokens(m.text->tokenize({caption}));         // [1, Dt]
-  const auto first = tokenizer->decode(t.tokens).select(1, 0).unsqueeze(0);    // [1, 2, 262] normalised
+  std::array<Decoded, n_fixed_rows> out;
+  const auto local = tokenizer->decode(t.tokens);  // [2, 4n, 262]
+  out[reconstruction] = graded(local, t.starts);
+  const auto cond = m.text->encode_tokens(m.text->tokenize({caption}));  // [1, Dt]
   PlacementEstimator placement = m.placement;
-  const auto offset = placement->forward(cond, first)[0];                       // [2]
-  std::tie(r.placed, r.placed_joints) = graded(t.tokens, torch::stack({t.starts[0], t.starts[0] + offset}));
+  const auto offset = placement->forward(cond, local.select(1, 0).unsqueeze(0))[0];  // [1, 2, 262] -> [2]
+  out[estimated_placement] = graded(local, torch::stack({t.starts[0], t.starts[0] + offset}));
 
   const int64_t n = t.tokens.size(1);
   const auto lengths = torch::full({1}, n, torch::kLong);
@@ -147,8 +154,8 @@ Reconstruction reconstruct(const GeneratorModel& m, const at::Tensor& joints, co
                                              torch::ones({1, 2 * n}, torch::kBool), sampling,
                                              seeded_generator(seed));  // [1, 2n, Q]
   const auto [first_person, second_person] = crossover_split(filled, lengths, -1);  // [1, n, Q] each
-  std::tie(r.residuals, r.residual_joints) = graded(torch::cat({first_person, second_person}), t.starts);
-  return r;
+  out[trt_residuals] = graded(tokenizer->decode(torch::cat({first_person, second_person})), t.starts);
+  return out;
 }
 
 at::Tensor bootstrap(const at::Tensor& x, std::mt19937_64& rng) {
@@ -217,37 +224,32 @@ EvaluationReport evaluate(const EvaluationOptions& o, const EvaluationLog& log) 
   report.repetitions = o.repetitions;
 
   std::mt19937_64 rng(o.seed);
-  MetricsRow gt_row{"Ground Truth"}, recon_row{"Tokenizer reconstruction"},
-      placed_row{"Reconstruction, estimated placement"}, residual_row{"Data's base layer, TRT's residual layers"},
-      model_row{"hitmm"};
-  Series gt_series, recon_series, placed_series, residual_series, model_series;
-  std::vector<PhysicalMetrics> gt_physics, recon_physics, placed_physics, residual_physics, model_physics;
-  std::vector<at::Tensor> recon_features, placed_features, residual_features;
+  MetricsRow gt_row{"Ground Truth"}, model_row{"hitmm"};
+  Series gt_series, model_series;
+  std::vector<PhysicalMetrics> gt_physics, model_physics;
+  std::array<Series, n_fixed_rows> fixed_series;
+  std::array<std::vector<PhysicalMetrics>, n_fixed_rows> fixed_physics;
+  std::array<std::vector<at::Tensor>, n_fixed_rows> fixed_features;
   {
     torch::NoGradGuard no_grad;
     for (size_t i : usable) {
       gt_physics.push_back(measure_physics(clips.joints[i], pipeline.fps()));
-      auto r = reconstruct(pipeline.model(), clips.joints[i], clips.rotations[i], clips.captions[i], o.sampling,
-                           clip_seed(o.seed + 3, 0, i));
-      recon_features.push_back(r.features);
-      placed_features.push_back(r.placed);
-      residual_features.push_back(r.residuals);
-      recon_physics.push_back(measure_physics(r.joints, pipeline.fps()));
-      placed_physics.push_back(measure_physics(r.placed_joints, pipeline.fps()));
-      residual_physics.push_back(measure_physics(r.residual_joints, pipeline.fps()));
+      const auto made = reconstruct(pipeline.model(), clips.joints[i], clips.rotations[i], clips.captions[i],
+                                    o.sampling, clip_seed(o.seed + 3, 0, i));
+      for (size_t f = 0; f < n_fixed_rows; ++f) {
+        fixed_features[f].push_back(made[f].features);
+        fixed_physics[f].push_back(measure_physics(made[f].joints, pipeline.fps()));
+      }
     }
   }
-  const auto recon = evaluator->embed_motions(recon_features);        // [N, E]
-  const auto placed = evaluator->embed_motions(placed_features);      // [N, E]
-  const auto residuals = evaluator->embed_motions(residual_features);  // [N, E]
+  std::array<at::Tensor, n_fixed_rows> fixed;  // [N, E] each
+  for (size_t f = 0; f < n_fixed_rows; ++f) fixed[f] = evaluator->embed_motions(fixed_features[f]);
 
   for (int64_t r = 0; r < o.repetitions; ++r) {
     Graded g = grade(text, gt, gt, o, rng);
     g.fid = fid(gt, bootstrap(gt, rng));
     gt_series.add(g);
-    recon_series.add(grade(text, recon, gt, o, rng));
-    placed_series.add(grade(text, placed, gt, o, rng));
-    residual_series.add(grade(text, residuals, gt, o, rng));
+    for (size_t f = 0; f < n_fixed_rows; ++f) fixed_series[f].add(grade(text, fixed[f], gt, o, rng));
 
     std::vector<at::Tensor> features;
     for (size_t k = 0; k < usable.size(); ++k) {
@@ -289,16 +291,17 @@ EvaluationReport evaluate(const EvaluationOptions& o, const EvaluationLog& log) 
         " generations");
   }
   gt_series.fill(gt_row);
-  recon_series.fill(recon_row);
-  placed_series.fill(placed_row);
-  residual_series.fill(residual_row);
   model_series.fill(model_row);
   gt_row.physics = mean_physics(gt_physics);
-  recon_row.physics = mean_physics(recon_physics);
-  placed_row.physics = mean_physics(placed_physics);
-  residual_row.physics = mean_physics(residual_physics);
   model_row.physics = mean_physics(model_physics);
-  report.rows = {gt_row, recon_row, placed_row, residual_row, model_row};
+  report.rows = {gt_row};
+  for (size_t f = 0; f < n_fixed_rows; ++f) {
+    MetricsRow row{fixed_row_names[f]};
+    fixed_series[f].fill(row);
+    row.physics = mean_physics(fixed_physics[f]);
+    report.rows.push_back(row);
+  }
+  report.rows.push_back(model_row);
 
   std::vector<size_t> editable;      // clip indices
   std::vector<int64_t> rows;         // their rows among the usable clips (of text)

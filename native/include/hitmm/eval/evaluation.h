@@ -76,7 +76,7 @@ struct EvaluationReport {
   int64_t clips = 0;
   int64_t batch_size = 0;
   int64_t repetitions = 0;
-  std::vector<MetricsRow> rows;     // ground truth, tokenizer reconstruction, hitmm
+  std::vector<MetricsRow> rows;     // ground truth, reconstruction, its two ablations, hitmm
   std::vector<EditRow> edits;
   double seconds = 0.0;
 
