@@ -59,7 +59,7 @@ void add_tokenizer(CLI::App& train) {
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "steps between checkpoints")
       ->capture_default_str();
   cmd->add_option("--stop-after", o->stop_after, "stop (with a checkpoint) after this step");
-  cmd->add_option("--max-minutes", o->max_minutes, "stop (with a checkpoint) after this wall time");
+  cmd->add_option("--max-minutes", o->max_minutes, "stop (with a checkpoint) after this training wall time, resumed runs included");
   cmd->add_flag("--resume", o->resume, "continue from <out>/tokenizer.state when it exists");
   cmd->add_flag("--quiet", o->quiet, "no progress bar");
   auto dist = add_dist_flags(*cmd);
@@ -92,7 +92,7 @@ void add_generator_stage(CLI::App& train, GeneratorStage stage, const std::strin
   cmd->add_option("--seed", o->seed, "seed of the data order, masks and weights")->capture_default_str();
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "steps between checkpoints")->capture_default_str();
   cmd->add_option("--stop-after", o->stop_after, "stop (with a checkpoint) after this step");
-  cmd->add_option("--max-minutes", o->max_minutes, "stop (with a checkpoint) after this wall time");
+  cmd->add_option("--max-minutes", o->max_minutes, "stop (with a checkpoint) after this training wall time, resumed runs included");
   cmd->add_option("--crop-tokens", o->crop_tokens, "tmt/trt: train on windows of at most this many tokens per person (0 = whole clips)")
       ->capture_default_str();
   if (stage == GeneratorStage::tmt) {

@@ -317,6 +317,7 @@ GeneratorTrainResult train_generator_stage(const GeneratorTrainOptions& o) {
   const std::string state_path = in_dir(o.model_dir, stage_name(o.stage) + ".state");
   const Json identity = run_identity(o);
   int64_t step = 0;
+  double seconds_before = 0;  // the wall time of the runs this one resumes
   if (o.resume && fs::exists(state_path)) {
     auto info = load_training_state(state_path, kind, *stage.modules, optimizer, generator);
     if (info.config_json != stage.config_json ||
@@ -325,21 +326,23 @@ GeneratorTrainResult train_generator_stage(const GeneratorTrainOptions& o) {
                             "); resume with the same ones");
     }
     step = info.step;
+    seconds_before = info.seconds;
   }
+  ProgressBar bar(stage_name(o.stage), step, o.steps, "sequences");
+  auto trained_seconds = [&] { return seconds_before + bar.elapsed_seconds(); };
   auto save_state = [&] {
     if (!main_rank) return;
-    TrainingStateInfo info{kind, stage.config_json, "", Json{{"run", identity}}.dump(), step};
+    TrainingStateInfo info{kind, stage.config_json, "", Json{{"run", identity}}.dump(), step, trained_seconds()};
     save_training_state(state_path, info, *stage.modules, optimizer, generator);
   };
 
   const LrSchedule schedule{o.lr, o.warmup, o.steps};
   const int64_t last = o.stop_after >= 0 ? std::min(o.stop_after, o.steps) : o.steps;
-  ProgressBar bar(stage_name(o.stage), step, o.steps, "sequences");
   std::deque<double> recent;
   const bool show = main_rank && !o.quiet;
   stage.modules->train();
   while (step < last) {
-    if (agreed_stop(*group, o.max_minutes > 0 && bar.elapsed_seconds() > o.max_minutes * 60)) break;
+    if (agreed_stop(*group, o.max_minutes > 0 && trained_seconds() > o.max_minutes * 60)) break;
     auto batch = tokens.batch(o.batch_size, o.seed, step, o.stage == GeneratorStage::length ? 0 : o.crop_tokens);
     torch::manual_seed(step_seed(o.seed, step));  // the text encoder's dropout
     stage.reseed_dropout(step_seed(o.seed, step) + 7);
@@ -369,7 +372,7 @@ GeneratorTrainResult train_generator_stage(const GeneratorTrainOptions& o) {
   GeneratorTrainResult result;
   result.steps_done = step;
   result.finished = step >= o.steps;
-  result.seconds = bar.elapsed_seconds();
+  result.seconds = trained_seconds();
   result.sequences_per_second = bar.items_per_second();
   result.last_loss = recent.empty() ? 0.0 : std::accumulate(recent.begin(), recent.end(), 0.0) / recent.size();
   stage.modules->eval();

@@ -94,6 +94,7 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
   at::Generator generator = seeded_generator(options.seed);
   Normalizer normalizer;
   int64_t step = 0;
+  double seconds_before = 0;  // the wall time of the runs this one resumes
   const nlohmann::json identity = run_identity(options);
   if (options.resume && fs::exists(state_path)) {
     auto info = load_training_state(state_path, state_kind, *model, optimizer, generator);
@@ -106,6 +107,7 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
     }
     normalizer = Normalizer::from_json(info.normalizer_json, state_path);
     step = info.step;
+    seconds_before = info.seconds;
   } else {
     normalizer = train.fit_normalizer(FeatureSpace::root_relative);
   }
@@ -124,11 +126,12 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
   const int64_t last = options.stop_after >= 0 ? std::min(options.stop_after, options.steps)
                                                : options.steps;
   ProgressBar bar("tokenizer", step, options.steps, "windows");
+  auto trained_seconds = [&] { return seconds_before + bar.elapsed_seconds(); };
   const bool show = main_rank && !options.quiet;
   auto save_state = [&] {
     if (!main_rank) return;
     TrainingStateInfo info{state_kind, config.to_json(), normalizer.to_json(),
-                           nlohmann::json{{"run", identity}}.dump(), step};
+                           nlohmann::json{{"run", identity}}.dump(), step, trained_seconds()};
     save_training_state(state_path, info, *model, optimizer, generator);
   };
   auto evaluate = [&](int64_t max_clips) {
@@ -140,7 +143,7 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
   model->train();
   TokenizerTrainResult result;
   while (step < last) {
-    if (agreed_stop(*group, options.max_minutes > 0 && bar.elapsed_seconds() > options.max_minutes * 60)) break;
+    if (agreed_stop(*group, options.max_minutes > 0 && trained_seconds() > options.max_minutes * 60)) break;
     WindowBatch batch = fetch.next();
     set_learning_rate(optimizer, schedule.at(step));
     auto out = model->forward(batch.windows, mean, std, generator);
@@ -166,7 +169,7 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
   save_state();
   result.steps_done = step;
   result.finished = step >= options.steps;
-  result.seconds = bar.elapsed_seconds();
+  result.seconds = trained_seconds();
   result.windows_per_second = bar.items_per_second();
   if (!main_rank) return result;
   result.evals = evaluate(-1);

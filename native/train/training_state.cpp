@@ -51,6 +51,8 @@ TrainingStateInfo read_info(torch::serialize::InputArchive& archive, const std::
     throw FormatError(path + ": the training state has no valid \"step\" entry");
   }
   info.step = step.toInt();
+  c10::IValue seconds;  // absent from states written before it was kept: 0
+  if (archive.try_read("seconds", seconds) && seconds.isDouble()) info.seconds = seconds.toDouble();
   return info;
 }
 
@@ -66,6 +68,7 @@ void save_training_state(const std::string& path, const TrainingStateInfo& info,
     archive.write("normalizer", c10::IValue(info.normalizer_json));
     archive.write("metadata", c10::IValue(info.metadata_json));
     archive.write("step", c10::IValue(info.step));
+    archive.write("seconds", c10::IValue(info.seconds));
     archive.write("generator", generator.get_state());
     torch::serialize::OutputArchive weights(archive.compilation_unit());
     model.save(weights);

@@ -14,6 +14,7 @@
 #include "hitmm/sample/random_model.h"
 #include "hitmm/tokenizer/tokenizer_checkpoint.h"
 #include "hitmm/train/generator_trainer.h"
+#include "hitmm/train/training_state.h"
 #include "train_test_support.h"
 
 namespace hitmm {
@@ -83,6 +84,27 @@ TEST(GeneratorTrainer, EveryStageResumesExactlyAndTheFolderLoads) {
   g.text = "two people wave";
   g.frames = 40;
   EXPECT_EQ(Pipeline::load(whole).generate(g).interactions[0].n_frames(), 40);
+}
+
+TEST(GeneratorTrainer, TheWallTimeAndItsBudgetSpanResumedRuns) {
+  const auto dir = test::tokenizer_only_model("gen_budget");
+  auto first = options(GeneratorStage::tmt, dir);
+  first.stop_after = 2;
+  train_generator_stage(first);
+  const double spent = peek_training_state((fs::path(dir) / "tmt.state").string(), "hitmm.train.tmt").seconds;
+  EXPECT_GT(spent, 0.0);
+  auto spent_budget = options(GeneratorStage::tmt, dir);
+  spent_budget.resume = true;
+  spent_budget.max_minutes = spent / 2 / 60;  // half of what the first run already spent
+  auto stopped = train_generator_stage(spent_budget);
+  EXPECT_EQ(stopped.steps_done, 2);
+  auto rest = options(GeneratorStage::tmt, dir);
+  rest.resume = true;
+  auto done = train_generator_stage(rest);
+  EXPECT_TRUE(done.finished);
+  EXPECT_GT(done.seconds, spent);
+  const auto recipe = nlohmann::json::parse(read_file((fs::path(dir) / "recipe.json").string()));
+  EXPECT_DOUBLE_EQ(recipe.at("tmt").at("seconds").get<double>(), done.seconds);
 }
 
 TEST(GeneratorTrainer, ResumingWithOtherOptionsOrWithoutATokenizerIsRefused) {

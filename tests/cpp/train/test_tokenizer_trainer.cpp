@@ -12,6 +12,7 @@
 #include "hitmm/tokenizer/tokenizer_checkpoint.h"
 #include "hitmm/train/lr_schedule.h"
 #include "hitmm/train/tokenizer_trainer.h"
+#include "hitmm/train/training_state.h"
 #include "train_test_support.h"
 
 namespace hitmm {
@@ -61,12 +62,28 @@ TEST(TokenizerTrainer, StopAndResumeEqualsAnUninterruptedRun) {
   auto first = train_tokenizer(split);
   EXPECT_FALSE(first.finished);
   EXPECT_EQ(first.steps_done, 6);
+  const double first_seconds = peek_training_state(split.out_dir + "/tokenizer.state", "hitmm.train.tokenizer").seconds;
+  EXPECT_GT(first_seconds, 0.0);
   split.stop_after = -1;
   split.resume = true;
   auto second = train_tokenizer(split);
   EXPECT_TRUE(second.finished);
+  EXPECT_GT(second.seconds, first_seconds);  // the recorded wall time is both runs'
   expect_same_weights(whole.out_dir + "/tokenizer.ckpt", split.out_dir + "/tokenizer.ckpt");
   EXPECT_TRUE(fs::exists(split.out_dir + "/tokenizer_eval.json"));
+}
+
+TEST(TokenizerTrainer, AResumedRunSpendsOnlyWhatIsLeftOfTheBudget) {
+  auto o = tiny_options("run_budget");
+  o.stop_after = 2;
+  train_tokenizer(o);
+  const double spent = peek_training_state(o.out_dir + "/tokenizer.state", "hitmm.train.tokenizer").seconds;
+  o.stop_after = -1;
+  o.resume = true;
+  o.max_minutes = spent / 2 / 60;  // half of what the first run already spent
+  auto r = train_tokenizer(o);
+  EXPECT_EQ(r.steps_done, 2);
+  EXPECT_FALSE(r.finished);
 }
 
 TEST(TokenizerTrainer, ResumeWithOtherOptionsIsRefused) {

@@ -39,7 +39,8 @@ struct GeneratorTrainOptions {
   uint64_t seed = 1;
   int64_t checkpoint_every = 500;
   int64_t stop_after = -1;
-  double max_minutes = -1;
+  double max_minutes = -1;          // stop (with a checkpoint) after this training wall time,
+                                    // resumed runs included
   bool resume = false;
   bool quiet = false;
   int64_t max_frames = 301;         // clips are cut to their first max_frames frames
@@ -56,7 +57,7 @@ struct GeneratorTrainOptions {
 struct GeneratorTrainResult {
   int64_t steps_done = 0;
   bool finished = false;
-  double seconds = 0.0;
+  double seconds = 0.0;             // training wall time, resumed runs included
   double sequences_per_second = 0.0;
   double last_loss = 0.0;           // mean of the last 50 steps
 };

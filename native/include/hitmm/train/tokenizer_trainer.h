@@ -36,7 +36,8 @@ struct TokenizerTrainOptions {
   int64_t eval_clips = 200;                // test clips used by the periodic evaluations
   int64_t checkpoint_every = 500;
   int64_t stop_after = -1;                 // stop (with a checkpoint) after this step; -1: at steps
-  double max_minutes = -1;                 // stop (with a checkpoint) after this wall time
+  double max_minutes = -1;                 // stop (with a checkpoint) after this training wall time,
+                                           // resumed runs included
   bool resume = false;
   bool quiet = false;                      // no progress bar
   DistOptions dist;                        // one process unless world_size > 1
@@ -47,7 +48,7 @@ struct TokenizerTrainResult {
   int64_t steps_done = 0;
   bool finished = false;                   // reached `steps`
   double windows_per_second = 0.0;
-  double seconds = 0.0;
+  double seconds = 0.0;                    // training wall time, resumed runs included
   std::vector<TokenizerEval> evals;        // the final evaluation of every eval set
 };
 

@@ -1,6 +1,7 @@
 // A resumable training state, one file per stage, written atomically:
 //   model weights and buffers, optimizer state, step, the generator's state, the stage's config,
-//   the normaliser and caller metadata (data seed, data folders, schedule).
+//   the normaliser, the training wall time so far and caller metadata (data seed, data folders,
+//   schedule).
 // The same file layout as the stage checkpoints (hitmm/motion/checked_file.h): a JSON header with
 // kind, format version and a checksum, then a torch archive; a corrupted, truncated or mismatched
 // file is refused with a FormatError naming the file.
@@ -20,6 +21,7 @@ struct TrainingStateInfo {
   std::string normalizer_json;  // may be empty for stages without one
   std::string metadata_json;    // a JSON object
   int64_t step = 0;             // steps completed
+  double seconds = 0;           // training wall time up to `step`, summed over resumed runs
 };
 
 void save_training_state(const std::string& path, const TrainingStateInfo& info,
