@@ -47,7 +47,9 @@ stage() {  # stage name, output file, options...
 # Whole clips (--crop-tokens 0): generation asks for up to 10 s, so every position is trained.
 stage tmt tmt.ckpt --steps 4000 --batch 64 --lr 8e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 \
   --max-minutes "${HITMM_MIN_TMT:-62}"
-stage trt trt.ckpt --steps 1500 --batch 64 --lr 6e-4 --warmup 100 --crop-tokens 0 --max-minutes "${HITMM_MIN_TRT:-20}"
+# The default TRT config fills residual layers 1-2 only (bench/results/trt_layers.md).
+stage trt trt.ckpt --steps 4000 --batch 64 --lr 6e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 \
+  --max-minutes "${HITMM_MIN_TRT:-34}"
 stage length length.ckpt --steps 1500 --batch 128 --lr 1e-3 --warmup 100 --max-minutes "${HITMM_MIN_LENGTH:-5}"
 # The evaluator that `hitmm eval` grades with: its own seed and architecture (GRUs, not the
 # generator's transformer); its steps, seed and data are kept in the file's metadata.

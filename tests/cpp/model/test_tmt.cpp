@@ -51,8 +51,7 @@ TEST(TmtConfig, NamedConfigsValidateAndRoundTripThroughJson) {
   EXPECT_TRUE(TrtConfig::from_json(trt.to_json(), "trt.json") == trt);
   EXPECT_EQ(trt.top_layer(), 5);  // the paper's TRT fills every residual layer
   auto small = TrtConfig::named("default");
-  EXPECT_EQ(small.top_layer(), 5);
-  small.filled_layers = 2;
+  EXPECT_EQ(small.filled_layers, 2);
   EXPECT_EQ(small.top_layer(), 2);
   EXPECT_TRUE(TrtConfig::from_json(small.to_json(), "trt.json") == small);
   // A config written before the field existed fills every layer, as it was trained to.

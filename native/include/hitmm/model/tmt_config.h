@@ -6,8 +6,9 @@
 // cond_dim is the text layer's sentence-vector size Dt and must match it.
 //
 // Named configs: "paper" (HiTMM's sizes: TMT 6 layers / 6 heads / 384, TRT 8 / 8 / 384) and
-// "default" (sized for a 2-core CPU: TMT 2 / 4 / 128, TRT 2 / 4 / 128). Where the paper is silent
-// MoMask's choice is used: ff = 4 x latent, dropout 0.1, cond dropout 10% (TMT) and 20% (TRT).
+// "default" (sized for a 2-core CPU: TMT 2 / 4 / 128, TRT 2 / 4 / 128, the TRT filling residual
+// layers 1-2 only). Where the paper is silent MoMask's choice is used: ff = 4 x latent, dropout
+// 0.1, cond dropout 10% (TMT) and 20% (TRT).
 #pragma once
 #include <algorithm>
 #include <cstdint>
@@ -53,9 +54,9 @@ struct TrtConfig {
   int64_t cond_dim = 128;
   int64_t max_tokens = 150;      // longest interleaved sequence 2n (the 2 prefix tokens excluded)
   double cond_drop_prob = 0.2;
-  // The residual layers the TRT learns and fills: 1..filled_layers (0 = all V, the paper's and
-  // both named configs'). Layers above stay absent (-1), which the tokenizer's decoder reads as
-  // its quantizer dropout taught it (bench/results/trt_layers.md). Missing from older configs: 0.
+  // The residual layers the TRT learns and fills: 1..filled_layers (0 = all V, the paper's).
+  // Layers above stay absent (-1), which the tokenizer's decoder reads as its quantizer dropout
+  // taught it. Missing from older configs: 0.
   int64_t filled_layers = 0;
 
   int64_t top_layer() const {  // the highest layer filled, in [1, V]
