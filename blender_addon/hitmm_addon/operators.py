@@ -12,6 +12,9 @@ from .properties import PRESET_ITEMS
 from .rigmath import takes
 
 running_job = None
+# What the running call is doing, for the panel: kept here, not in the scene, so that an undo step
+# pushed during a run cannot bring the text back once the run is over.
+running_text = ""
 
 
 def _model_dir(context):
@@ -47,7 +50,7 @@ class _ModelJob:
         return True
 
     def execute(self, context):
-        global running_job
+        global running_job, running_text
         try:
             work = self.prepare(context)
         except (ValueError, RuntimeError) as e:
@@ -57,8 +60,7 @@ class _ModelJob:
         if bpy.app.background or not context.window_manager.windows:
             return self._conclude(context, job.run())
         running_job = self._job = job.start()
-        s = context.scene.hitmm
-        s.status = f"{self.verb}…"
+        running_text = f"{self.verb}…"
         wm = context.window_manager
         wm.progress_begin(0, 100)
         self._timer = wm.event_timer_add(0.1, window=context.window)
@@ -66,14 +68,14 @@ class _ModelJob:
         return {'RUNNING_MODAL'}
 
     def modal(self, context, event):
+        global running_text
         job = self._job
         if event.type == 'ESC' and event.value == 'PRESS':
             job.cancel()
             return {'RUNNING_MODAL'}
         if event.type != 'TIMER':
             return {'PASS_THROUGH'}
-        s = context.scene.hitmm
-        s.status = f"{self.verb}: {job.stage} {100 * job.fraction:.0f}%" + (" (cancelling)" if job.cancelled else "")
+        running_text = f"{self.verb}: {job.stage} {100 * job.fraction:.0f}%" + (" (cancelling)" if job.cancelled else "")
         context.window_manager.progress_update(int(100 * job.fraction))
         for area in context.screen.areas if context.screen else ():
             if area.type == 'VIEW_3D':
@@ -100,19 +102,19 @@ class _ModelJob:
         s = context.scene.hitmm
         if job.error is not None or job.cancelled:
             if _is_cancel(job):
-                s.status = "Cancelled"
+                s.last_status = "Cancelled"
                 self.report({'WARNING'}, "HiTMM: cancelled; nothing was changed")
             else:
-                s.status = f"Failed: {job.error}"
+                s.last_status = f"Failed: {job.error}"
                 self.report({'ERROR'}, f"HiTMM: {job.error}")
             return {'CANCELLED'}
         try:
             message = self.finish(context, job.result)
         except (ValueError, RuntimeError) as e:
-            s.status = f"Failed: {e}"
+            s.last_status = f"Failed: {e}"
             self.report({'ERROR'}, f"HiTMM: {e}")
             return {'CANCELLED'}
-        s.status = message
+        s.last_status = message
         self.report({'INFO'}, message)
         return {'FINISHED'}
 

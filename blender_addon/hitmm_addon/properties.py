@@ -26,6 +26,11 @@ def _running(self):
     return _running_job() is not None
 
 
+def _status(self):
+    from . import operators
+    return operators.running_text if operators.running_job is not None else self.last_status
+
+
 def _progress(self):
     job = _running_job()
     return 100.0 * job.fraction if job is not None else 0.0
@@ -92,7 +97,10 @@ class HITMM_PG_scene(bpy.types.PropertyGroup):
     edit_range: EnumProperty(name="Range", items=[
         ('PREVIEW', "Preview range", "The scene's preview range"),
         ('MARKERS', "Markers", "Between two markers (the two selected ones, or the only two)")])
-    status: StringProperty(name="Status", options={'SKIP_SAVE'})
+    last_status: StringProperty(name="Last result", options={'SKIP_SAVE'},
+                                description="What the last model call ended with")
+    status: StringProperty(name="Status", get=_status,
+                           description="What the running model call is doing, else what the last one ended with")
     # Read from the running job, never stored: a stored flag comes back with any undo step or file
     # saved during a run and would then block Generate for good.
     progress: FloatProperty(name="Progress", subtype='PERCENTAGE', min=0.0, max=100.0, precision=0,

@@ -213,7 +213,7 @@ def gui_model_error_is_reported_and_changes_nothing():
 def gui_an_undo_step_pushed_during_a_run_does_not_bring_the_run_back():
     """The user does something undoable while the model runs; after the run, undoing back to
     that step must not leave the add-on believing a run is going on (a flag stored in the scene
-    would come back with the step and block Generate for good)."""
+    would come back with the step and block Generate for good), nor showing the run's progress."""
     model = ready_scene()
     before = sup.start_undo_history()
     yield from start_run(model)
@@ -229,6 +229,7 @@ def gui_an_undo_step_pushed_during_a_run_does_not_bring_the_run_back():
           "one undo removes the run's take")
     check(not hitmm_state().running and bpy.ops.hitmm.generate.poll(),
           "after undoing to a step made during the run, nothing is running and Generate can run")
+    check("Generating" not in hitmm_state().status, f"nor does the panel show the run's progress: '{hitmm_state().status}'")
 
 
 def gui_panel_shows_the_progress_bar_and_cancel_while_running():
