@@ -54,9 +54,9 @@ struct TrtConfig {
   int64_t cond_dim = 128;
   int64_t max_tokens = 150;      // longest interleaved sequence 2n (the 2 prefix tokens excluded)
   double cond_drop_prob = 0.2;
-  // The residual layers the TRT learns and fills: 1..filled_layers (0 = all V, the paper's).
-  // Layers above stay absent (-1), which the tokenizer's decoder reads as its quantizer dropout
-  // taught it. Missing from older configs: 0.
+  // The residual layers the TRT learns and fills: 1..filled_layers (0 = all V, the paper's; the
+  // default config's: 2). Layers above stay absent (-1), which the tokenizer's decoder reads as its
+  // quantizer dropout taught it (bench/results/trt_layers.md). Missing from older configs: 0.
   int64_t filled_layers = 0;
 
   int64_t top_layer() const {  // the highest layer filled, in [1, V]
