@@ -4,9 +4,11 @@ import threading
 
 
 class Job:
-    def __init__(self, work):
-        """work(progress) -> result; progress(fraction, stage) returns False once cancelled."""
+    def __init__(self, work, label="Working"):
+        """work(progress) -> result; progress(fraction, stage) returns False once cancelled;
+        label names the job in its status text."""
         self._work = work
+        self.label = label
         self.fraction = 0.0
         self.stage = "starting"
         self.result = None
@@ -35,6 +37,11 @@ class Job:
         self._thread = threading.Thread(target=self.run, name="hitmm job", daemon=True)
         self._thread.start()
         return self
+
+    @property
+    def text(self):
+        """What the job is doing, for a status line: "Generating: sampling 40%"."""
+        return f"{self.label}: {self.stage} {100 * self.fraction:.0f}%" + (" (cancelling)" if self.cancelled else "")
 
     @property
     def done(self):

@@ -12,9 +12,6 @@ from .properties import PRESET_ITEMS
 from .rigmath import takes
 
 running_job = None
-# What the running call is doing, for the panel: kept here, not in the scene, so that an undo step
-# pushed during a run cannot bring the text back once the run is over.
-running_text = ""
 
 
 def _model_dir(context):
@@ -50,17 +47,16 @@ class _ModelJob:
         return True
 
     def execute(self, context):
-        global running_job, running_text
+        global running_job
         try:
             work = self.prepare(context)
         except (ValueError, RuntimeError) as e:
             self.report({'ERROR'}, f"HiTMM: {e}")
             return {'CANCELLED'}
-        job = Job(work)
+        job = Job(work, self.verb)
         if bpy.app.background or not context.window_manager.windows:
             return self._conclude(context, job.run())
         running_job = self._job = job.start()
-        running_text = f"{self.verb}…"
         wm = context.window_manager
         wm.progress_begin(0, 100)
         self._timer = wm.event_timer_add(0.1, window=context.window)
@@ -68,14 +64,12 @@ class _ModelJob:
         return {'RUNNING_MODAL'}
 
     def modal(self, context, event):
-        global running_text
         job = self._job
         if event.type == 'ESC' and event.value == 'PRESS':
             job.cancel()
             return {'RUNNING_MODAL'}
         if event.type != 'TIMER':
             return {'PASS_THROUGH'}
-        running_text = f"{self.verb}: {job.stage} {100 * job.fraction:.0f}%" + (" (cancelling)" if job.cancelled else "")
         context.window_manager.progress_update(int(100 * job.fraction))
         for area in context.screen.areas if context.screen else ():
             if area.type == 'VIEW_3D':

@@ -27,8 +27,8 @@ def _running(self):
 
 
 def _status(self):
-    from . import operators
-    return operators.running_text if operators.running_job is not None else self.last_status
+    job = _running_job()
+    return job.text if job is not None else self.last_status
 
 
 def _progress(self):
@@ -99,10 +99,10 @@ class HITMM_PG_scene(bpy.types.PropertyGroup):
         ('MARKERS', "Markers", "Between two markers (the two selected ones, or the only two)")])
     last_status: StringProperty(name="Last result", options={'SKIP_SAVE'},
                                 description="What the last model call ended with")
+    # status, progress and running are read from the running job, never stored: stored, they would
+    # come back with any undo step or file saved during a run (a flag would block Generate for good).
     status: StringProperty(name="Status", get=_status,
                            description="What the running model call is doing, else what the last one ended with")
-    # Read from the running job, never stored: a stored flag comes back with any undo step or file
-    # saved during a run and would then block Generate for good.
     progress: FloatProperty(name="Progress", subtype='PERCENTAGE', min=0.0, max=100.0, precision=0,
                             get=_progress, description="How far the running model call is")
     running: BoolProperty(name="Running", get=_running, description="A model call is running")

@@ -238,10 +238,12 @@ def test_job_reports_progress_cancels_and_hands_errors_back():
             seen.append(i)
             time.sleep(0.001)
         return "done"
-    assert jobs.Job(work).run().result == "done"
+    finished = jobs.Job(work, "Generating").run()
+    assert finished.result == "done" and finished.text == "Generating: sampling 99%"
     job = jobs.Job(work).start()
     job.cancel()
     assert job.wait(5) and job.cancelled and isinstance(job.error, RuntimeError)
+    assert job.text.endswith(" (cancelling)")
 
 
 def test_make_zip_carries_the_package_the_native_module_and_the_model(tmp_path):
