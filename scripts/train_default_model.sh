@@ -45,8 +45,8 @@ stage() {  # stage name, output file, options...
   on_ranks train "$name" "${sets[@]}" --model "$run" --note "$note" --resume "$@"
 }
 # Whole clips (--crop-tokens 0): generation asks for up to 10 s, so every position is trained.
-stage tmt tmt.ckpt --steps 4000 --batch 64 --lr 8e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 \
-  --max-minutes "${HITMM_MIN_TMT:-62}"
+stage tmt tmt.ckpt --steps 8000 --batch 64 --lr 8e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 \
+  --max-minutes "${HITMM_MIN_TMT:-150}"
 # The default TRT config fills residual layers 1-2 only (bench/results/trt_layers.md).
 stage trt trt.ckpt --steps 4000 --batch 64 --lr 6e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 \
   --max-minutes "${HITMM_MIN_TRT:-34}"
