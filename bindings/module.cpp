@@ -4,6 +4,7 @@
 #include "bindings.h"
 #include "hitmm/motion/errors.h"
 #include "hitmm/motion/runtime.h"
+#include "hitmm/sample/mask_sampler.h"
 
 namespace hitmm::py_bind {
 
@@ -56,6 +57,11 @@ PYBIND11_MODULE(_hitmm, m) {
   m.def("set_num_threads", &hitmm::set_num_threads, py::arg("n"),
         "Sets libtorch's intra-op thread count (n >= 1).");
   m.def("num_threads", &hitmm::num_threads, "libtorch's intra-op thread count.");
+  const hitmm::SamplingOptions defaults;
+  m.attr("SAMPLING_DEFAULTS") = py::dict(
+      py::arg("iterations") = defaults.iterations, py::arg("cfg_tmt") = defaults.cfg_tmt,
+      py::arg("cfg_trt") = defaults.cfg_trt, py::arg("temperature") = defaults.temperature,
+      py::arg("top_k") = defaults.top_k, py::arg("choice_noise") = defaults.choice_noise);
   hitmm::py_bind::bind_motion(m);
   hitmm::py_bind::bind_pipeline(m);
 }

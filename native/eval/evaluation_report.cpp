@@ -1,3 +1,4 @@
+#include <cctype>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -54,7 +55,7 @@ std::string EvaluationReport::to_json() const {
                               {"ground_truth_seam_jerk_ratio", e.ground_truth_seam_ratio}});
   }
   Json j{{"format", "hitmm.eval"}, {"version", 1},          {"model", model},
-         {"evaluator", evaluator}, {"clips", clips},         {"batch_size", batch_size},
+         {"evaluator", evaluator}, {"split", split},          {"clips", clips},         {"batch_size", batch_size},
          {"repetitions", repetitions}, {"rows", rows_json}, {"editing", edits_json},
          {"seconds", seconds}};
   return j.dump(2) + "\n";
@@ -62,7 +63,9 @@ std::string EvaluationReport::to_json() const {
 
 std::string EvaluationReport::to_markdown() const {
   std::ostringstream md;
-  md << "Test split: " << clips << " clips; R-precision batch " << batch_size << "; mean of " << repetitions
+  std::string split_name = split;
+  if (!split_name.empty()) split_name[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(split_name[0])));
+  md << split_name << " split: " << clips << " clips; R-precision batch " << batch_size << "; mean of " << repetitions
      << " repetitions ± 95% confidence interval.\n\n";
   md << "| Methods | R Precision Top 1↑ | Top 2↑ | Top 3↑ | FID↓ | MM Dist↓ | Diversity→ | MModality↑ |\n";
   md << "|---|---|---|---|---|---|---|---|\n";

@@ -63,7 +63,11 @@ def test_addon_generate_through_the_model_makes_one_take_with_an_action_per_char
     model = sys.modules["hitmm_addon.native"].get_model()
     (kind, text, kw), = model.calls
     assert kind == "generate" and text == "two soldiers march"
-    assert kw["seconds"] is None and kw["iterations"] == 12 and kw["cfg_tmt"] == 2.0 and kw["cfg_trt"] == 4.0
+    import hitmm
+    assert kw["seconds"] is None
+    # The add-on's settings start at the native core's sampling defaults.
+    sent = {k: kw[k] for k in hitmm.SAMPLING_DEFAULTS}
+    assert sent == hitmm.SAMPLING_DEFAULTS, (sent, hitmm.SAMPLING_DEFAULTS)
 
 
 def test_addon_edit_take_changes_keys_only_inside_its_range():

@@ -29,6 +29,20 @@ def test_generate_writes_json_bvh_and_npy_and_edit_keeps_the_rest(cli, tmp_path)
     assert np.allclose(edited.joints[1], inter.joints[1], atol=1e-5)
 
 
+def test_python_and_the_cli_share_the_sampling_defaults(cli, tmp_path):
+    assert set(hitmm.SAMPLING_DEFAULTS) == {"iterations", "cfg_tmt", "cfg_trt", "temperature", "top_k",
+                                            "choice_noise"}
+    out = tmp_path / "d.json"
+    r = run(cli, "generate", "--text", "two people hug", "--frames", "40", "--seed", "2", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    model = hitmm.load()
+    from_python = model.generate("two people hug", frames=40, seed=2)
+    np.testing.assert_allclose(hitmm.load_json(str(out)).joints, from_python.joints, atol=1e-5)
+    other = model.generate("two people hug", frames=40, seed=2,
+                           cfg_tmt=hitmm.SAMPLING_DEFAULTS["cfg_tmt"] + 1.0)
+    assert not np.allclose(other.joints, from_python.joints, atol=1e-3)
+
+
 def test_generate_variations_get_numbered_files(cli, tmp_path):
     r = run(cli, "generate", "--text", "two people hug", "--frames", "30", "--variations", "2",
             "--out", str(tmp_path / "v.json"))

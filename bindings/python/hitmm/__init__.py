@@ -13,6 +13,7 @@ if sys.version_info[:2] != (3, 11):
     )
 
 from ._hitmm import (  # noqa: E402
+    SAMPLING_DEFAULTS,
     Bvh,
     Cancelled,
     Interaction,
@@ -30,6 +31,7 @@ from ._hitmm import (  # noqa: E402
 from .model import Model, load  # noqa: E402
 
 __all__ = [
+    "SAMPLING_DEFAULTS",
     "Bvh",
     "Cancelled",
     "Model",

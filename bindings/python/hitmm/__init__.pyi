@@ -1,9 +1,10 @@
-from typing import Callable, List, Optional, Union
+from typing import Callable, Dict, List, Optional, Union
 
 import numpy as np
 import numpy.typing as npt
 
 __version__: str
+SAMPLING_DEFAULTS: Dict[str, Union[int, float]]  # iterations, cfg_tmt, cfg_trt, temperature, top_k, choice_noise
 joint_names: List[str]
 joint_parents: List[int]
 
@@ -74,11 +75,13 @@ class Model:
     max_frames: int
     model_dir: str
     def generate(self, text: str, seconds: Optional[float] = None, frames: Optional[int] = None,
-                 seed: int = 0, variations: int = 1, iterations: int = 12, cfg_tmt: float = 2.0,
-                 cfg_trt: float = 4.0, temperature: float = 1.0, top_k: int = 0,
+                 seed: int = 0, variations: int = 1, iterations: int = ..., cfg_tmt: float = ...,
+                 cfg_trt: float = ..., temperature: float = ..., top_k: int = ...,
+                 choice_noise: float = ...,
                  progress: Progress = None) -> Union[Interaction, List[Interaction]]: ...
     def edit(self, interaction: Interaction, text: str, start: int, end: int, persons: str = "both",
-             seed: int = 0, iterations: int = 12, cfg_tmt: float = 2.0, cfg_trt: float = 4.0,
-             temperature: float = 1.0, top_k: int = 0, progress: Progress = None) -> Interaction: ...
+             seed: int = 0, iterations: int = ..., cfg_tmt: float = ..., cfg_trt: float = ...,
+             temperature: float = ..., top_k: int = ..., choice_noise: float = ...,
+             progress: Progress = None) -> Interaction: ...
 
 def load(model_dir: Optional[str] = None) -> Model: ...

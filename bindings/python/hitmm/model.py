@@ -6,6 +6,7 @@ from typing import Callable, List, Optional, Union
 from . import _hitmm
 
 Progress = Optional[Callable[[float, str], Optional[bool]]]
+_SAMPLING = _hitmm.SAMPLING_DEFAULTS  # the native core's sampling defaults
 
 
 def bundled_model_dir() -> str:
@@ -41,9 +42,10 @@ class Model:
         return self._pipeline.model_dir
 
     def generate(self, text: str, seconds: Optional[float] = None, frames: Optional[int] = None,
-                 seed: int = 0, variations: int = 1, iterations: int = 12, cfg_tmt: float = 2.0,
-                 cfg_trt: float = 4.0, temperature: float = 1.0, top_k: int = 0,
-                 choice_noise: float = 0.0, progress: Progress = None) -> Union["_hitmm.Interaction", List["_hitmm.Interaction"]]:
+                 seed: int = 0, variations: int = 1, iterations: int = _SAMPLING["iterations"],
+                 cfg_tmt: float = _SAMPLING["cfg_tmt"], cfg_trt: float = _SAMPLING["cfg_trt"],
+                 temperature: float = _SAMPLING["temperature"], top_k: int = _SAMPLING["top_k"],
+                 choice_noise: float = _SAMPLING["choice_noise"], progress: Progress = None) -> Union["_hitmm.Interaction", List["_hitmm.Interaction"]]:
         """A two-person interaction from a sentence. Give seconds or frames (30 fps), or neither to
         let the model choose the length from the text. variations > 1 returns a list.
         progress(fraction, stage) may return False to cancel (raises hitmm.Cancelled).
@@ -58,9 +60,10 @@ class Model:
         return result[0] if variations == 1 else result
 
     def edit(self, interaction: "_hitmm.Interaction", text: str, start: int, end: int,
-             persons: str = "both", seed: int = 0, iterations: int = 12, cfg_tmt: float = 2.0,
-             cfg_trt: float = 4.0, temperature: float = 1.0, top_k: int = 0,
-             choice_noise: float = 0.0, progress: Progress = None) -> "_hitmm.Interaction":
+             persons: str = "both", seed: int = 0, iterations: int = _SAMPLING["iterations"],
+             cfg_tmt: float = _SAMPLING["cfg_tmt"], cfg_trt: float = _SAMPLING["cfg_trt"],
+             temperature: float = _SAMPLING["temperature"], top_k: int = _SAMPLING["top_k"],
+             choice_noise: float = _SAMPLING["choice_noise"], progress: Progress = None) -> "_hitmm.Interaction":
         """Regenerates frames [start, end) of an interaction for `text`; persons is "both",
         "first" or "second" (the other person is kept). Frames outside the region are returned
         unchanged."""

@@ -114,6 +114,14 @@ TEST(Evaluation, SameSeedSameFigures) {
   EXPECT_NE(c.rows[3].fid.mean, a.rows[3].fid.mean);
 }
 
+TEST(Evaluation, ReportNamesTheSplitItGraded) {
+  EvaluationReport report;
+  report.split = "val";
+  report.clips = 12;
+  EXPECT_EQ(report.to_markdown().rfind("Val split: 12 clips", 0), 0u);
+  EXPECT_EQ(nlohmann::json::parse(report.to_json())["split"], "val");
+}
+
 TEST(Evaluation, BadOptionsAreRefused) {
   auto o = small_evaluation();
   o.repetitions = 0;

@@ -73,6 +73,7 @@ struct EditRow {
 struct EvaluationReport {
   std::string model;
   std::string evaluator;
+  std::string split = "test";  // the split the clips were taken from
   int64_t clips = 0;
   int64_t batch_size = 0;
   int64_t repetitions = 0;
