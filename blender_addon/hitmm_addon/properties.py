@@ -71,7 +71,7 @@ class HITMM_PG_scene(bpy.types.PropertyGroup):
                             description="How many takes to generate (seeds seed, seed+1, ...)")
     iterations: IntProperty(name="Iterations", default=12, min=1, max=64,
                             description="Masked-decoding iterations of the temporal masked transformer")
-    cfg_tmt: FloatProperty(name="Guidance (TMT)", default=2.5, min=0.0, max=20.0,
+    cfg_tmt: FloatProperty(name="Guidance (TMT)", default=2.0, min=0.0, max=20.0,
                            description="Classifier-free guidance of the base tokens")
     cfg_trt: FloatProperty(name="Guidance (TRT)", default=3.0, min=0.0, max=20.0,
                            description="Classifier-free guidance of the residual tokens")

@@ -21,10 +21,10 @@
 
 namespace hitmm {
 
-// The guidance scales are the bundled model's best on the val split (bench/results/sampling_knobs.md).
+// The residual guidance scale is the bundled model's best on the val split (bench/results/sampling_knobs.md).
 struct SamplingOptions {
   int64_t iterations = 12;     // TMT iterations I, [1, 100]
-  double cfg_tmt = 2.5;        // base-layer guidance scale, [0, 50]
+  double cfg_tmt = 2.0;        // base-layer guidance scale, [0, 50]
   double cfg_trt = 3.0;        // residual-layer guidance scale, [0, 50]
   double temperature = 1.0;    // [0, 10]; 0 = argmax
   int64_t top_k = 0;           // [0, n_codes]; 0 = all codes
