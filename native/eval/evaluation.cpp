@@ -220,6 +220,7 @@ EvaluationReport evaluate(const EvaluationOptions& o, const EvaluationLog& log) 
   report.model = model_dir;
   report.evaluator = evaluator_path;
   report.split = o.split;
+  report.sampling = o.sampling;
   report.clips = static_cast<int64_t>(usable.size());
   report.batch_size = std::min<int64_t>(o.batch_size, report.clips);
   report.repetitions = o.repetitions;

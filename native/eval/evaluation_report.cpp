@@ -25,6 +25,17 @@ std::string fixed(double v, int digits = 3) {
   return buffer;
 }
 
+Json sampling_json(const SamplingOptions& s) {
+  return Json{{"iterations", s.iterations}, {"cfg_tmt", s.cfg_tmt},   {"cfg_trt", s.cfg_trt},
+              {"temperature", s.temperature}, {"top_k", s.top_k}, {"choice_noise", s.choice_noise}};
+}
+
+std::string number(double v) {  // as short as it reads: 2, 2.5, 0.75
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%g", v);
+  return buffer;
+}
+
 }  // namespace
 
 std::string EvaluationReport::to_json() const {
@@ -55,7 +66,7 @@ std::string EvaluationReport::to_json() const {
                               {"ground_truth_seam_jerk_ratio", e.ground_truth_seam_ratio}});
   }
   Json j{{"format", "hitmm.eval"}, {"version", 1},          {"model", model},
-         {"evaluator", evaluator}, {"split", split},          {"clips", clips},         {"batch_size", batch_size},
+         {"evaluator", evaluator}, {"split", split},          {"sampling", sampling_json(sampling)}, {"clips", clips},         {"batch_size", batch_size},
          {"repetitions", repetitions}, {"rows", rows_json}, {"editing", edits_json},
          {"seconds", seconds}};
   return j.dump(2) + "\n";
@@ -66,7 +77,10 @@ std::string EvaluationReport::to_markdown() const {
   std::string split_name = split;
   if (!split_name.empty()) split_name[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(split_name[0])));
   md << split_name << " split: " << clips << " clips; R-precision batch " << batch_size << "; mean of " << repetitions
-     << " repetitions ± 95% confidence interval.\n\n";
+     << " repetitions ± 95% confidence interval. Sampling: --iterations " << sampling.iterations << " --cfg-tmt "
+     << number(sampling.cfg_tmt) << " --cfg-trt " << number(sampling.cfg_trt) << " --temperature "
+     << number(sampling.temperature) << " --top-k " << sampling.top_k << " --choice-noise "
+     << number(sampling.choice_noise) << ".\n\n";
   md << "| Methods | R Precision Top 1↑ | Top 2↑ | Top 3↑ | FID↓ | MM Dist↓ | Diversity→ | MModality↑ |\n";
   md << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {

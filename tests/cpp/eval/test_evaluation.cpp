@@ -114,12 +114,18 @@ TEST(Evaluation, SameSeedSameFigures) {
   EXPECT_NE(c.rows[3].fid.mean, a.rows[3].fid.mean);
 }
 
-TEST(Evaluation, ReportNamesTheSplitItGraded) {
+TEST(Evaluation, ReportNamesTheSplitAndTheSampling) {
   EvaluationReport report;
   report.split = "val";
   report.clips = 12;
-  EXPECT_EQ(report.to_markdown().rfind("Val split: 12 clips", 0), 0u);
-  EXPECT_EQ(nlohmann::json::parse(report.to_json())["split"], "val");
+  report.sampling.cfg_trt = 2.5;
+  const auto md = report.to_markdown();
+  EXPECT_EQ(md.rfind("Val split: 12 clips", 0), 0u);
+  EXPECT_NE(md.find("Sampling: --iterations 12 --cfg-tmt 2 --cfg-trt 2.5 --temperature 1 --top-k 0"), std::string::npos);
+  const auto json = nlohmann::json::parse(report.to_json());
+  EXPECT_EQ(json["split"], "val");
+  EXPECT_EQ(json["sampling"]["cfg_trt"], 2.5);
+  EXPECT_EQ(json["sampling"]["iterations"], 12);
 }
 
 TEST(Evaluation, BadOptionsAreRefused) {

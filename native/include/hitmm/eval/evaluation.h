@@ -74,6 +74,7 @@ struct EvaluationReport {
   std::string model;
   std::string evaluator;
   std::string split = "test";  // the split the clips were taken from
+  SamplingOptions sampling;    // what the generations were sampled with
   int64_t clips = 0;
   int64_t batch_size = 0;
   int64_t repetitions = 0;
