@@ -65,17 +65,27 @@ std::string EvaluationReport::to_json() const {
                               {"seam_jerk_ratio", hitmm::to_json(e.seam_jerk_ratio)},
                               {"ground_truth_seam_jerk_ratio", e.ground_truth_seam_ratio}});
   }
-  Json j{{"format", "hitmm.eval"}, {"version", 1},          {"model", model},
-         {"evaluator", evaluator}, {"split", split},          {"sampling", sampling_json(sampling)}, {"clips", clips},         {"batch_size", batch_size},
-         {"repetitions", repetitions}, {"rows", rows_json}, {"editing", edits_json},
+  Json j{{"format", "hitmm.eval"},
+         {"version", 1},
+         {"model", model},
+         {"evaluator", evaluator},
+         {"split", split},
+         {"sampling", sampling_json(sampling)},
+         {"clips", clips},
+         {"batch_size", batch_size},
+         {"repetitions", repetitions},
+         {"rows", rows_json},
+         {"editing", edits_json},
          {"seconds", seconds}};
   return j.dump(2) + "\n";
 }
 
 std::string EvaluationReport::to_markdown() const {
   std::ostringstream md;
-  std::string split_name = split;
-  if (!split_name.empty()) split_name[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(split_name[0])));
+  std::string split_name = split;  // "val" -> "Val"
+  if (!split_name.empty()) {
+    split_name[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(split_name[0])));
+  }
   md << split_name << " split: " << clips << " clips; R-precision batch " << batch_size << "; mean of " << repetitions
      << " repetitions ± 95% confidence interval. Sampling: --iterations " << sampling.iterations << " --cfg-tmt "
      << number(sampling.cfg_tmt) << " --cfg-trt " << number(sampling.cfg_trt) << " --temperature "
