@@ -97,11 +97,13 @@ void add_generator_stage(CLI::App& train, GeneratorStage stage, const std::strin
       ->capture_default_str();
   if (stage == GeneratorStage::tmt) {
     cmd->add_flag("--step-unroll", o->step_unroll, "also train on remasked first-pass predictions (2x the cost)");
+    cmd->add_flag("--freeze-text", o->freeze_text, "with --init: keep its text encoder, so its other stages stay valid");
   }
   cmd->add_option("--note", o->recipe_note, "free text kept in the model's recipe");
   cmd->add_flag("--resume", o->resume, "continue from <model>/<stage>.state when it exists");
   cmd->add_flag("--quiet", o->quiet, "no progress bar");
   cmd->add_option("--text-config", o->text_config, "tmt: the built-in text encoder's config JSON (default sizes)");
+  cmd->add_option("--init", o->init_from, "start from this model folder's weights of the stage (its architecture too)");
   auto dist = add_dist_flags(*cmd);
   cmd->callback([o, dist] {
     run_guarded("train " + stage_name(o->stage), [&] {

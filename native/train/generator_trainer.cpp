@@ -114,31 +114,61 @@ int64_t max_interleaved(const GeneratorTrainOptions& o, int64_t downsampling) {
   return 2 * ((o.max_frames - 1 + downsampling - 1) / downsampling);
 }
 
+// A stage file of the --init folder, checked to fit this run's tokenizer and clip length.
+void check_init(const std::string& path, int64_t n_codes, int64_t max_tokens, int64_t file_codes,
+                int64_t file_max_tokens) {
+  if (file_codes != n_codes) {
+    throw InvalidArgument("--init: " + path + " predicts " + std::to_string(file_codes) +
+                          " codes but the tokenizer has " + std::to_string(n_codes) +
+                          "; start from a model trained on the same tokenizer");
+  }
+  if (file_max_tokens < max_tokens) {
+    throw InvalidArgument("--init: " + path + " holds at most " + std::to_string(file_max_tokens) +
+                          " tokens but --max-frames needs " + std::to_string(max_tokens));
+  }
+}
+
 Stage tmt_stage(const GeneratorTrainOptions& o, const TokenDataset& data, int64_t n_codes, int64_t ds) {
   Stage s;
-  auto vocabulary = Vocabulary::build(data.all_captions());
-  TextEncoderConfig text_config;
-  if (!o.text_config.empty()) text_config = TextEncoderConfig::from_json(read_file(o.text_config), o.text_config);
-  text_config.vocab_size = vocabulary.size();
-  auto text = std::make_shared<BuiltinTextEncoder>(vocabulary, text_config, o.seed);
-  auto config = resolve<TmtConfig>(o.config);
-  config.n_codes = n_codes;
-  config.cond_dim = text->dim();
-  config.max_tokens = max_interleaved(o, ds);
-  config.validate();
-  Tmt tmt(config);
-  s.modules->register_module("text", text->network().ptr());
+  std::shared_ptr<BuiltinTextEncoder> text;
+  Tmt tmt{nullptr};
+  if (o.init_from.empty()) {
+    auto vocabulary = Vocabulary::build(data.all_captions());
+    TextEncoderConfig text_config;
+    if (!o.text_config.empty()) text_config = TextEncoderConfig::from_json(read_file(o.text_config), o.text_config);
+    text_config.vocab_size = vocabulary.size();
+    text = std::make_shared<BuiltinTextEncoder>(vocabulary, text_config, o.seed);
+    auto config = resolve<TmtConfig>(o.config);
+    config.n_codes = n_codes;
+    config.cond_dim = text->dim();
+    config.max_tokens = max_interleaved(o, ds);
+    config.validate();
+    tmt = Tmt(config);
+  } else {
+    text = std::make_shared<BuiltinTextEncoder>(BuiltinTextEncoder::load(in_dir(o.init_from, "text_encoder.pt")));
+    const std::string path = in_dir(o.init_from, "tmt.ckpt");
+    tmt = load_tmt(path);
+    check_init(path, n_codes, max_interleaved(o, ds), tmt->config().n_codes, tmt->config().max_tokens);
+  }
+  const TmtConfig config = tmt->config();
+  std::shared_ptr<CondCache> frozen;  // set: the text encoder is not trained, its vectors are cached
+  if (o.freeze_text) {
+    frozen = std::make_shared<CondCache>(*text, data.all_captions());
+  } else {
+    s.modules->register_module("text", text->network().ptr());
+  }
   s.modules->register_module("tmt", tmt.ptr());
-  s.config_json = Json{{"tmt", Json::parse(config.to_json())}, {"text", Json::parse(text_config.to_json())}}.dump();
+  s.config_json = Json{{"tmt", Json::parse(config.to_json())}, {"text", Json::parse(text->config().to_json())}}.dump();
   s.reseed_dropout = [tmt](uint64_t seed) mutable { tmt->set_dropout_seed(seed); };
   const bool unroll = o.step_unroll;
-  s.loss = [text, tmt, config, unroll](const MotionTokenBatch& b, at::Generator& gen, const Rows& rows) mutable {
+  s.loss = [text, frozen, tmt, config, unroll](const MotionTokenBatch& b, at::Generator& gen,
+                                               const Rows& rows) mutable {
     auto all_base = b.tokens.select(2, 0);  // [B, 2n]
     auto all_masked = mask_for_training(all_base, b.lengths, config.n_codes, gen);  // drawn for the whole batch
     auto drop = rows(sample_cond_drop(all_base.size(0), config.cond_drop_prob, gen));
     auto masked = rows(all_masked);
     auto base = rows(all_base), lengths = rows(b.lengths), swap = rows(b.swap);  // [B_r, ...]
-    auto cond = text->encode(rows(b.captions));  // [B_r, Dt], trained with the TMT
+    auto cond = frozen ? (*frozen)(rows(b.captions)) : text->encode(rows(b.captions));  // [B_r, Dt]
     auto logits = tmt(masked.input, lengths, cond, drop, swap);  // [B_r, 2n, n_codes]
     auto loss = rows.share(masked_cross_entropy(logits, base, masked.selected), masked.selected.sum(),
                            all_masked.selected.sum());
@@ -164,13 +194,24 @@ Stage tmt_stage(const GeneratorTrainOptions& o, const TokenDataset& data, int64_
 Stage trt_stage(const GeneratorTrainOptions& o, const std::shared_ptr<CondCache>& conds, int64_t dt,
                 int64_t n_codes, int64_t n_layers, int64_t ds) {
   Stage s;
-  auto config = resolve<TrtConfig>(o.config);
-  config.n_codes = n_codes;
-  config.n_quantizers = n_layers;
-  config.cond_dim = dt;
-  config.max_tokens = max_interleaved(o, ds);
-  config.validate();
-  Trt trt(config);
+  Trt trt{nullptr};
+  if (o.init_from.empty()) {
+    auto fresh = resolve<TrtConfig>(o.config);
+    fresh.n_codes = n_codes;
+    fresh.n_quantizers = n_layers;
+    fresh.cond_dim = dt;
+    fresh.max_tokens = max_interleaved(o, ds);
+    fresh.validate();
+    trt = Trt(fresh);
+  } else {
+    const std::string path = in_dir(o.init_from, "trt.ckpt");
+    trt = load_trt(path);
+    check_init(path, n_codes, max_interleaved(o, ds), trt->config().n_codes, trt->config().max_tokens);
+    if (trt->config().n_quantizers != n_layers || trt->config().cond_dim != dt) {
+      throw InvalidArgument("--init: " + path + " was trained for another tokenizer depth or text encoder");
+    }
+  }
+  const TrtConfig config = trt->config();
   s.modules->register_module("trt", trt.ptr());
   s.config_json = config.to_json();
   s.reseed_dropout = [trt](uint64_t seed) mutable { trt->set_dropout_seed(seed); };
@@ -194,14 +235,28 @@ Stage trt_stage(const GeneratorTrainOptions& o, const std::shared_ptr<CondCache>
 
 Stage length_stage(const GeneratorTrainOptions& o, const std::shared_ptr<CondCache>& conds, int64_t dt, int64_t ds) {
   Stage s;
-  LengthEstimatorConfig lc;
-  lc.cond_dim = dt;
-  lc.max_tokens = max_interleaved(o, ds) / 2;
-  lc.validate();
-  PlacementConfig pc;
-  pc.cond_dim = dt;
-  LengthEstimator length(lc);
-  PlacementEstimator placement(pc);
+  LengthEstimator length{nullptr};
+  PlacementEstimator placement{nullptr};
+  if (o.init_from.empty()) {
+    LengthEstimatorConfig fresh_length;
+    fresh_length.cond_dim = dt;
+    fresh_length.max_tokens = max_interleaved(o, ds) / 2;
+    fresh_length.validate();
+    PlacementConfig fresh_placement;
+    fresh_placement.cond_dim = dt;
+    length = LengthEstimator(fresh_length);
+    placement = PlacementEstimator(fresh_placement);
+  } else {
+    length = load_length_estimator(in_dir(o.init_from, "length.ckpt"));
+    placement = load_placement_estimator(in_dir(o.init_from, "placement.ckpt"));
+    if (length->config().cond_dim != dt || placement->config().cond_dim != dt ||
+        length->config().max_tokens < max_interleaved(o, ds) / 2) {
+      throw InvalidArgument("--init: " + o.init_from + "'s length and placement estimators were trained for "
+                            "another text encoder or a shorter --max-frames");
+    }
+  }
+  const LengthEstimatorConfig lc = length->config();
+  const PlacementConfig pc = placement->config();
   s.modules->register_module("length", length.ptr());
   s.modules->register_module("placement", placement.ptr());
   s.config_json = Json{{"length", Json::parse(lc.to_json())}, {"placement", Json::parse(pc.to_json())}}.dump();
@@ -225,14 +280,27 @@ Stage length_stage(const GeneratorTrainOptions& o, const std::shared_ptr<CondCac
 }
 
 Json run_identity(const GeneratorTrainOptions& o) {
-  return {{"stage", stage_name(o.stage)}, {"config", o.config}, {"data", o.data},
+  Json id = {{"stage", stage_name(o.stage)}, {"config", o.config}, {"data", o.data},
           {"steps", o.steps}, {"batch_size", o.batch_size}, {"lr", o.lr}, {"warmup", o.warmup},
           {"weight_decay", o.weight_decay}, {"seed", o.seed}, {"max_frames", o.max_frames},
           {"crop_tokens", o.crop_tokens}, {"step_unroll", o.step_unroll}};
+  if (!o.init_from.empty()) id["init_from"] = o.init_from;
+  if (o.freeze_text) id["freeze_text"] = true;
+  return id;
 }
 
 uint64_t step_seed(uint64_t seed, int64_t step) {
   return seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(step) * 0xBF58476D1CE4E5B9ull + 1;
+}
+
+// The --init folder's recipe of this stage (how the starting weights were trained), or null.
+Json init_recipe(const GeneratorTrainOptions& o) {
+  if (o.init_from.empty()) return nullptr;
+  const std::string path = in_dir(o.init_from, "recipe.json");
+  if (!fs::exists(path)) return nullptr;
+  Json recipe = Json::parse(read_file(path), nullptr, false);
+  if (!recipe.is_object() || !recipe.contains(stage_name(o.stage))) return nullptr;
+  return recipe[stage_name(o.stage)];
 }
 
 // Adds this stage's run and the tokenizer's (its checkpoint's metadata and config) to recipe.json
@@ -279,6 +347,18 @@ void GeneratorTrainOptions::validate() const {
   if (checkpoint_every < 1) throw InvalidArgument("--checkpoint-every must be >= 1");
   if (max_frames < 9 || max_frames > 2001) throw InvalidArgument("--max-frames must be in [9, 2001]");
   if (crop_tokens < 0) throw InvalidArgument("--crop-tokens must be >= 0 (0 = whole clips)");
+  if (freeze_text && (stage != GeneratorStage::tmt || init_from.empty())) {
+    throw InvalidArgument("--freeze-text: only for tmt, with --init (the text encoder to keep)");
+  }
+  if (!init_from.empty() && !text_config.empty()) {
+    throw InvalidArgument("--text-config: the text encoder comes from --init " + init_from + "; give one or the other");
+  }
+  if (!init_from.empty() && !fs::is_directory(init_from)) {
+    throw InvalidArgument("--init " + init_from + ": not a folder; give a model folder holding this stage's files");
+  }
+  if (!init_from.empty() && fs::exists(model_dir) && fs::equivalent(init_from, model_dir)) {
+    throw InvalidArgument("--init " + init_from + ": is the --model folder being written; give another one");
+  }
   LrSchedule{lr, warmup, steps}.validate();
   dist.validate();
   batch_shard(batch_size, dist);
@@ -379,6 +459,8 @@ GeneratorTrainResult train_generator_stage(const GeneratorTrainOptions& o) {
   if (!main_rank) return result;
   Json run = {{"run", identity}, {"steps_done", step}, {"finished", result.finished},
               {"seconds", result.seconds}, {"last_loss", result.last_loss}};
+  const Json init = init_recipe(o);
+  if (!init.is_null()) run["init"] = init;
   stage.save(run.dump());
   update_manifest(o, run, tokenizer);
   return result;

@@ -12,6 +12,7 @@
 #include "hitmm/motion/errors.h"
 #include "hitmm/sample/pipeline.h"
 #include "hitmm/sample/random_model.h"
+#include "hitmm/text/builtin_text_encoder.h"
 #include "hitmm/tokenizer/tokenizer_checkpoint.h"
 #include "hitmm/train/generator_trainer.h"
 #include "hitmm/train/training_state.h"
@@ -121,6 +122,59 @@ TEST(GeneratorTrainer, ResumingWithOtherOptionsOrWithoutATokenizerIsRefused) {
   auto bad = options(GeneratorStage::trt, dir);
   bad.batch_size = 0;
   EXPECT_THROW(train_generator_stage(bad), InvalidArgument);
+}
+
+TEST(GeneratorTrainer, InitStartsFromAnotherFolderAndFreezeTextKeepsItsEncoder) {
+  auto in = [](const std::string& dir, const char* f) { return (fs::path(dir) / f).string(); };
+  const auto base = test::tokenizer_only_model("gen_init_base");
+  for (auto stage : {GeneratorStage::tmt, GeneratorStage::trt}) train_generator_stage(options(stage, base));
+  auto text_of = [&](const std::string& dir) { return BuiltinTextEncoder::load(in(dir, "text_encoder.pt")); };
+
+  const auto still = test::tokenizer_only_model("gen_init_still");
+  for (auto stage : {GeneratorStage::tmt, GeneratorStage::trt}) {
+    auto o = options(stage, still);
+    o.init_from = base;
+    o.freeze_text = stage == GeneratorStage::tmt;
+    o.steps = 2;
+    o.lr = 1e-10;  // AdamW moves each weight by about lr: the start is what is left
+    train_generator_stage(o);
+  }
+  auto close = [](const torch::nn::Module& a, const torch::nn::Module& b) {
+    auto pa = a.named_parameters(), pb = b.named_parameters();
+    for (const auto& p : pa) {
+      if (!torch::allclose(p.value(), pb[p.key()], 0, 1e-6)) return false;
+    }
+    return pa.size() == pb.size();
+  };
+  EXPECT_TRUE(close(*load_tmt(in(base, "tmt.ckpt")), *load_tmt(in(still, "tmt.ckpt"))));
+  EXPECT_TRUE(close(*load_trt(in(base, "trt.ckpt")), *load_trt(in(still, "trt.ckpt"))));
+  expect_same_weights(*text_of(base).network(), *text_of(still).network(), "frozen text encoder");
+  const auto recipe = nlohmann::json::parse(read_file(in(still, "recipe.json")));
+  EXPECT_EQ(recipe.at("tmt").at("run").at("init_from"), base);
+  EXPECT_EQ(recipe.at("tmt").at("run").at("freeze_text"), true);
+  EXPECT_EQ(recipe.at("tmt").at("init").at("steps_done"), 6);  // how the starting weights were trained
+
+  const auto moved = test::tokenizer_only_model("gen_init_moved");
+  auto trained = options(GeneratorStage::tmt, moved);
+  trained.init_from = base;
+  trained.lr = 1e-2;
+  train_generator_stage(trained);
+  EXPECT_FALSE(close(*text_of(base).network(), *text_of(moved).network())) << "not frozen: trained with the TMT";
+  EXPECT_FALSE(close(*load_tmt(in(base, "tmt.ckpt")), *load_tmt(in(moved, "tmt.ckpt"))));
+
+  auto no_init = options(GeneratorStage::tmt, moved);
+  no_init.freeze_text = true;
+  EXPECT_THROW(train_generator_stage(no_init), InvalidArgument);
+  auto missing = options(GeneratorStage::tmt, moved);
+  missing.init_from = in(base, "not_a_folder");
+  EXPECT_THROW(train_generator_stage(missing), InvalidArgument);
+  auto itself = options(GeneratorStage::tmt, moved);
+  itself.init_from = moved;
+  EXPECT_THROW(train_generator_stage(itself), InvalidArgument);
+  auto other_codes = test::tokenizer_only_model("gen_init_other", 48);
+  auto mismatch = options(GeneratorStage::tmt, other_codes);
+  mismatch.init_from = base;
+  EXPECT_THROW(train_generator_stage(mismatch), InvalidArgument);
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ inline std::string tiny_tokenizer_config() {
 }
 
 // A model folder holding only a (random, tiny) tokenizer, for the generator stages' trainers.
-inline std::string tokenizer_only_model(const std::string& name) {
+inline std::string tokenizer_only_model(const std::string& name, int64_t n_codes = 32) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(::testing::TempDir()) / (name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -57,7 +57,7 @@ inline std::string tokenizer_only_model(const std::string& name) {
   spec.tokenizer.conv.width = 16;
   spec.tokenizer.conv.depth = 1;
   spec.tokenizer.quantizer.n_layers = 3;
-  spec.tokenizer.quantizer.n_codes = 32;
+  spec.tokenizer.quantizer.n_codes = n_codes;
   spec.tokenizer.quantizer.code_dim = 16;
   write_random_model(dir.string(), spec);
   for (const char* f : {"text_encoder.pt", "tmt.ckpt", "trt.ckpt", "length.ckpt", "placement.ckpt", "manifest.json"}) {

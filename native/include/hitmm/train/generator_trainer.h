@@ -49,6 +49,10 @@ struct GeneratorTrainOptions {
   int64_t crop_tokens = 40;         // tmt / trt: random windows of at most this many tokens per person
   std::string recipe_note;          // free text kept in the manifest's recipe
   std::string text_config;          // tmt: a TextEncoderConfig JSON file (empty: the default sizes)
+  std::string init_from;            // a model folder whose files of this stage are the starting
+                                    // weights (and architecture); empty: fresh weights
+  bool freeze_text = false;         // tmt with init_from: keep its text encoder as loaded, so the
+                                    // other stages trained on that encoder stay valid
   DistOptions dist;                 // data-parallel ranks (train/distributed.h); one process by default
 
   void validate() const;            // InvalidArgument naming the option
