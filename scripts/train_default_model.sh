@@ -4,7 +4,8 @@
 # stage resumes from its last checkpoint, finished stages are skipped.
 #   bash scripts/train_default_model.sh [work_dir]     (default: ./work)
 # Wall-time budgets (minutes) per stage: HITMM_MIN_TOKENIZER, HITMM_MIN_TMT, HITMM_MIN_TRT,
-# HITMM_MIN_LENGTH, HITMM_MIN_EVALUATOR. The recipe (data seed, configs, steps, times) lands in the model's manifest.
+# HITMM_MIN_LENGTH, HITMM_MIN_TMT_TUNE (the TMT's second schedule), HITMM_MIN_EVALUATOR.
+# The recipe (data seed, configs, steps, times) lands in the model's manifest.
 # The generator stages run as HITMM_RANKS data-parallel processes of one thread each (default: one
 # per core), which trains faster on a small CPU than one multi-threaded process.
 set -euo pipefail
@@ -51,6 +52,16 @@ stage tmt tmt.ckpt --steps 8000 --batch 64 --lr 8e-4 --warmup 200 --crop-tokens 
 stage trt trt.ckpt --steps 4000 --batch 64 --lr 6e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 \
   --max-minutes "${HITMM_MIN_TRT:-34}"
 stage length length.ckpt --steps 1500 --batch 128 --lr 1e-3 --warmup 100 --max-minutes "${HITMM_MIN_LENGTH:-5}"
+# Then a second TMT schedule from the first one's weights (--init), its text encoder kept
+# (--freeze-text) so the TRT and the estimators above stay valid for it.
+tuned=$work/model_tuned
+if [ ! -f "$tuned/tmt.ckpt" ]; then
+  mkdir -p "$tuned"
+  for f in tokenizer.ckpt trt.ckpt length.ckpt placement.ckpt recipe.json; do cp "$run/$f" "$tuned/$f"; done
+  on_ranks train tmt "${sets[@]}" --model "$tuned" --init "$run" --freeze-text --note "$note" --resume \
+    --steps 5000 --batch 64 --lr 4e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 \
+    --max-minutes "${HITMM_MIN_TMT_TUNE:-80}"
+fi
 # The evaluator that `hitmm eval` grades with: its own seed and architecture (GRUs, not the
 # generator's transformer); its steps, seed and data are kept in the file's metadata.
 if [ ! -f "$run/evaluator.ckpt" ]; then
@@ -59,9 +70,9 @@ if [ ! -f "$run/evaluator.ckpt" ]; then
 fi
 
 mkdir -p "$here/models/default"
-for f in manifest.json tokenizer.ckpt text_encoder.pt tmt.ckpt trt.ckpt length.ckpt placement.ckpt \
-         evaluator.ckpt tokenizer_eval.json recipe.json; do
-  cp "$run/$f" "$here/models/default/$f"
+for f in manifest.json tokenizer.ckpt text_encoder.pt tmt.ckpt trt.ckpt length.ckpt placement.ckpt recipe.json; do
+  cp "$tuned/$f" "$here/models/default/$f"
 done
+cp "$run/evaluator.ckpt" "$run/tokenizer_eval.json" "$here/models/default/"
 du -sh "$here/models/default"
 echo "default model written to $here/models/default"
