@@ -15,6 +15,7 @@
 #include "hitmm/motion/atomic_file.h"
 #include "hitmm/motion/errors.h"
 #include "hitmm/text/builtin_text_encoder.h"
+#include "hitmm/tokenizer/quantizer.h"
 #include "hitmm/tokenizer/tokenizer_checkpoint.h"
 #include "hitmm/train/distributed.h"
 #include "process_runner.h"
@@ -27,7 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // A port per test process and purpose, so that parallel test processes do not collide.
-int port_for(int purpose) { return 20000 + static_cast<int>(::getpid() % 2000) * 10 + purpose; }
+int port_for(int purpose) { return 20000 + static_cast<int>(::getpid() % 2000) * 20 + purpose; }
 
 std::string temp_path(const std::string& name) {
   return (fs::path(::testing::TempDir()) / (name + "_" + std::to_string(::getpid()))).string();
@@ -109,6 +110,50 @@ TEST(Distributed, CollectivesAndGradientReducerMatchTheWholeBatch) {
   }
 }
 
+struct GroupCollectivesForTest : CodebookCollectives {
+  explicit GroupCollectivesForTest(std::shared_ptr<ProcessGroup> g) : group(std::move(g)) {}
+  void all_reduce_sum(torch::Tensor& tensor) override { group->all_reduce_sum(tensor); }
+  torch::Tensor all_gather_rows(const torch::Tensor& rows) override { return group->all_gather_rows(rows); }
+  std::shared_ptr<ProcessGroup> group;
+};
+
+// Two ranks as threads, each quantizing its own rows: dead-code resets draw from both ranks' rows
+// and leave the two codebooks identical.
+TEST(Distributed, QuantizerResetsAgreeAcrossRanks) {
+  const int port = port_for(10);
+  QuantizerConfig config;
+  config.n_codes = 16;
+  config.code_dim = 4;
+  config.dead_code_threshold = 1.0;
+  std::vector<torch::Tensor> codebooks(2), counts(2), rank1_rows(2);
+  auto rank = [&](int r) {
+    DistOptions o;
+    o.rank = r;
+    o.world_size = 2;
+    o.master_port = port;
+    o.timeout_seconds = 30;
+    Quantizer q(config);
+    q->set_collectives(std::make_shared<GroupCollectivesForTest>(ProcessGroup::connect(o)));
+    q->train();
+    auto generator = seeded_generator(11);  // the same on every rank, as in training
+    for (int step = 0; step < 4; ++step) {
+      auto rows = torch::randn({8, 4}, seeded_generator(100 * step + r));  // [8, 4] this rank's
+      q->forward(rows, generator);
+      if (r == 1) rank1_rows[1] = rows;
+    }
+    codebooks[r] = q->codebook.clone();
+    counts[r] = q->code_count.clone();
+  };
+  std::thread second(rank, 1);
+  rank(0);
+  second.join();
+  EXPECT_TRUE(torch::equal(codebooks[0], codebooks[1]));
+  EXPECT_TRUE(torch::equal(counts[0], counts[1]));
+  // [16 codes, 8 rows]: a code reset at the last step to one of rank 1's rows holds it exactly
+  auto same = (codebooks[0].unsqueeze(1) == rank1_rows[1].unsqueeze(0)).all(-1);
+  EXPECT_GT(same.any(1).sum().item<int64_t>(), 0) << "no code was reset to another rank's row";
+}
+
 // Runs `hitmm <args>` as world_size ranks on loopback; every rank must exit 0 within 120 s.
 void run_ranks(const std::vector<std::string>& args, int world_size, int port, const std::string& tag) {
   std::vector<pid_t> pids;
@@ -125,17 +170,26 @@ void run_ranks(const std::vector<std::string>& args, int world_size, int port, c
   }
 }
 
+// Without dead-code resets: a reset is a random draw taken when a code's count falls under the
+// threshold, and the counts depend on which of two identical codes (reset from the same row) a row
+// goes to; GEMMs over 4 and over 8 windows can break that tie differently (seen on an AMD EPYC
+// machine), and the trajectories then part at the next draw. The ranks still agree with each other.
 std::vector<std::string> tokenizer_args(const std::string& out, int64_t steps) {
-  return {"train", "tokenizer", "--config", test::tiny_tokenizer_config(), "--data", test::tiny_dataset(), "--out", out,
+  return {"train", "tokenizer", "--config", test::tiny_tokenizer_config(false), "--data", test::tiny_dataset(), "--out", out,
           "--steps", std::to_string(steps), "--batch", "8", "--window", "16", "--warmup", "2", "--lr", "1e-3",
           "--eval-every", "100", "--checkpoint-every", "2", "--seed", "5", "--quiet"};
 }
 
+// Within a tenth of one step at the runs' learning rate (1e-3): summing two half-batch gradients
+// rounds differently from one whole-batch sum, and AdamW, which scales each weight's step to about
+// the learning rate, carries that to ~1e-5 in weights whose gradient terms nearly cancel (seen on
+// an AMD EPYC machine). A rank that trained on other rows or skipped the reduction would be off by
+// about a step in most weights.
 void expect_close_modules(const torch::nn::Module& a, const torch::nn::Module& b, const std::string& what) {
   auto pa = a.named_parameters(), pb = b.named_parameters();
   ASSERT_EQ(pa.size(), pb.size());
   for (const auto& p : pa) {
-    EXPECT_TRUE(torch::allclose(p.value(), pb[p.key()], 1e-4, 1e-5))
+    EXPECT_TRUE(torch::allclose(p.value(), pb[p.key()], 1e-4, 1e-4))
         << what << " " << p.key() << ": max difference " << (p.value() - pb[p.key()]).abs().max().item<double>();
   }
   auto ba = a.named_buffers(), bb = b.named_buffers();

@@ -34,9 +34,11 @@ inline std::string tiny_dataset() {
   return root.string();
 }
 
-// A tiny tokenizer config (3 layers of 32 codes x 16 dims, width 32) as a JSON file.
-inline std::string tiny_tokenizer_config() {
-  const std::string path = ::testing::TempDir() + "/tiny_tokenizer_" + std::to_string(::getpid()) + ".json";
+// A tiny tokenizer config (3 layers of 32 codes x 16 dims, width 32) as a JSON file; without
+// dead-code resets when dead_code_resets is false.
+inline std::string tiny_tokenizer_config(bool dead_code_resets = true) {
+  const std::string path = ::testing::TempDir() + "/tiny_tokenizer_" + (dead_code_resets ? "" : "no_reset_") +
+                           std::to_string(::getpid()) + ".json";
   TokenizerConfig c = TokenizerConfig::default_config();
   c.name = "tiny";
   c.conv.width = 32;
@@ -44,6 +46,7 @@ inline std::string tiny_tokenizer_config() {
   c.quantizer.n_layers = 3;
   c.quantizer.n_codes = 32;
   c.quantizer.code_dim = 16;
+  if (!dead_code_resets) c.quantizer.dead_code_threshold = 0.0;
   write_file_atomic(path, c.to_json());
   return path;
 }

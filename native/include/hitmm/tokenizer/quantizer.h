@@ -17,7 +17,8 @@
 // Data-parallel training (train/distributed.h) gives each quantizer the ranks' collectives: the
 // EMA statistics (assigned row sums and counts) are then summed over the ranks, and the rows that
 // initialise the codebook or replace dead codes are drawn from every rank's rows, so all ranks
-// keep the codebook one process training on the whole batch would have.
+// keep one codebook, the one a single process training on the whole batch would have up to how
+// ties between identical codes fall (matrix products over other batch shapes can round them apart).
 #pragma once
 #include <ATen/core/Generator.h>
 #include <torch/nn/module.h>
