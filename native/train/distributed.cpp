@@ -297,4 +297,19 @@ void GradientReducer::finish() {
   }
 }
 
+namespace {
+
+struct GroupCollectives : CodebookCollectives {
+  explicit GroupCollectives(std::shared_ptr<ProcessGroup> g) : group(std::move(g)) {}
+  void all_reduce_sum(torch::Tensor& tensor) override { group->all_reduce_sum(tensor); }
+  torch::Tensor all_gather_rows(const torch::Tensor& rows) override { return group->all_gather_rows(rows); }
+  std::shared_ptr<ProcessGroup> group;
+};
+
+}  // namespace
+
+std::shared_ptr<CodebookCollectives> codebook_collectives(std::shared_ptr<ProcessGroup> group) {
+  return std::make_shared<GroupCollectives>(std::move(group));
+}
+
 }  // namespace hitmm

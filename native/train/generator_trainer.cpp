@@ -138,12 +138,12 @@ Stage tmt_stage(const GeneratorTrainOptions& o, const TokenDataset& data, int64_
     if (!o.text_config.empty()) text_config = TextEncoderConfig::from_json(read_file(o.text_config), o.text_config);
     text_config.vocab_size = vocabulary.size();
     text = std::make_shared<BuiltinTextEncoder>(vocabulary, text_config, o.seed);
-    auto config = resolve<TmtConfig>(o.config);
-    config.n_codes = n_codes;
-    config.cond_dim = text->dim();
-    config.max_tokens = max_interleaved(o, ds);
-    config.validate();
-    tmt = Tmt(config);
+    auto fresh = resolve<TmtConfig>(o.config);
+    fresh.n_codes = n_codes;
+    fresh.cond_dim = text->dim();
+    fresh.max_tokens = max_interleaved(o, ds);
+    fresh.validate();
+    tmt = Tmt(fresh);
   } else {
     text = std::make_shared<BuiltinTextEncoder>(BuiltinTextEncoder::load(in_dir(o.init_from, "text_encoder.pt")));
     const std::string path = in_dir(o.init_from, "tmt.ckpt");

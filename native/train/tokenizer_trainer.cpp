@@ -36,14 +36,6 @@ nlohmann::json run_identity(const TokenizerTrainOptions& o) {
           {"weight_decay", o.weight_decay}, {"seed", o.seed}};
 }
 
-// The quantizers' view of the process group.
-struct GroupCollectives : CodebookCollectives {
-  explicit GroupCollectives(std::shared_ptr<ProcessGroup> g) : group(std::move(g)) {}
-  void all_reduce_sum(torch::Tensor& tensor) override { group->all_reduce_sum(tensor); }
-  torch::Tensor all_gather_rows(const torch::Tensor& rows) override { return group->all_gather_rows(rows); }
-  std::shared_ptr<ProcessGroup> group;
-};
-
 void write_evals(const std::string& path, const std::vector<TokenizerEval>& evals, int64_t step) {
   nlohmann::json j = {{"step", step}, {"evals", nlohmann::json::array()}};
   for (const auto& e : evals) j["evals"].push_back(nlohmann::json::parse(e.to_json()));
@@ -86,7 +78,7 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
 
   torch::manual_seed(options.seed);  // the initial weights come from libtorch's default generator
   RvqVae model(config);
-  if (options.dist.distributed()) model->set_collectives(std::make_shared<GroupCollectives>(group));
+  if (options.dist.distributed()) model->set_collectives(codebook_collectives(group));
   GradientReducer reducer(group, model->parameters());
   torch::optim::AdamW optimizer(model->parameters(), torch::optim::AdamWOptions(options.lr)
                                                          .betas({0.9, 0.99})

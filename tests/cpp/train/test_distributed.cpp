@@ -58,6 +58,16 @@ TEST(Distributed, BatchShardsAndOptions) {
   for (const char* v : {"RANK", "WORLD_SIZE", "MASTER_ADDR", "MASTER_PORT"}) unsetenv(v);
 }
 
+// Rank r of two ranks run as threads of this process, on `port`.
+DistOptions thread_rank(int r, int port) {
+  DistOptions o;
+  o.rank = r;
+  o.world_size = 2;
+  o.master_port = port;
+  o.timeout_seconds = 30;
+  return o;
+}
+
 // Two ranks as threads of this process: sums, gathers, and gradients summed by the reducer equal
 // the gradients of the whole batch.
 TEST(Distributed, CollectivesAndGradientReducerMatchTheWholeBatch) {
@@ -74,12 +84,7 @@ TEST(Distributed, CollectivesAndGradientReducerMatchTheWholeBatch) {
   std::vector<torch::Tensor> grads(2), biases(2), sums(2), gathered(2);
   std::vector<int64_t> buckets(2);
   auto rank = [&](int r) {
-    DistOptions o;
-    o.rank = r;
-    o.world_size = 2;
-    o.master_port = port;
-    o.timeout_seconds = 30;
-    auto group = ProcessGroup::connect(o);
+    auto group = ProcessGroup::connect(thread_rank(r, port));
     auto t = torch::full({3}, static_cast<float>(r + 1));
     group->all_reduce_sum(t);
     sums[r] = t;
@@ -110,13 +115,6 @@ TEST(Distributed, CollectivesAndGradientReducerMatchTheWholeBatch) {
   }
 }
 
-struct GroupCollectivesForTest : CodebookCollectives {
-  explicit GroupCollectivesForTest(std::shared_ptr<ProcessGroup> g) : group(std::move(g)) {}
-  void all_reduce_sum(torch::Tensor& tensor) override { group->all_reduce_sum(tensor); }
-  torch::Tensor all_gather_rows(const torch::Tensor& rows) override { return group->all_gather_rows(rows); }
-  std::shared_ptr<ProcessGroup> group;
-};
-
 // Two ranks as threads, each quantizing its own rows: dead-code resets draw from both ranks' rows
 // and leave the two codebooks identical.
 TEST(Distributed, QuantizerResetsAgreeAcrossRanks) {
@@ -125,21 +123,17 @@ TEST(Distributed, QuantizerResetsAgreeAcrossRanks) {
   config.n_codes = 16;
   config.code_dim = 4;
   config.dead_code_threshold = 1.0;
-  std::vector<torch::Tensor> codebooks(2), counts(2), rank1_rows(2);
+  std::vector<torch::Tensor> codebooks(2), counts(2);
+  torch::Tensor rank1_rows;  // [8, 4] rank 1's rows of the last step
   auto rank = [&](int r) {
-    DistOptions o;
-    o.rank = r;
-    o.world_size = 2;
-    o.master_port = port;
-    o.timeout_seconds = 30;
     Quantizer q(config);
-    q->set_collectives(std::make_shared<GroupCollectivesForTest>(ProcessGroup::connect(o)));
+    q->set_collectives(codebook_collectives(ProcessGroup::connect(thread_rank(r, port))));
     q->train();
     auto generator = seeded_generator(11);  // the same on every rank, as in training
     for (int step = 0; step < 4; ++step) {
       auto rows = torch::randn({8, 4}, seeded_generator(100 * step + r));  // [8, 4] this rank's
       q->forward(rows, generator);
-      if (r == 1) rank1_rows[1] = rows;
+      if (r == 1) rank1_rows = rows;
     }
     codebooks[r] = q->codebook.clone();
     counts[r] = q->code_count.clone();
@@ -150,7 +144,7 @@ TEST(Distributed, QuantizerResetsAgreeAcrossRanks) {
   EXPECT_TRUE(torch::equal(codebooks[0], codebooks[1]));
   EXPECT_TRUE(torch::equal(counts[0], counts[1]));
   // [16 codes, 8 rows]: a code reset at the last step to one of rank 1's rows holds it exactly
-  auto same = (codebooks[0].unsqueeze(1) == rank1_rows[1].unsqueeze(0)).all(-1);
+  auto same = (codebooks[0].unsqueeze(1) == rank1_rows.unsqueeze(0)).all(-1);
   EXPECT_GT(same.any(1).sum().item<int64_t>(), 0) << "no code was reset to another rank's row";
 }
 

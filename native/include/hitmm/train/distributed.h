@@ -8,7 +8,7 @@
 // (rows [rank * B / W, (rank + 1) * B / W)); all random draws that decide a whole batch (masks,
 // condition dropout, quantizer dropout, code resets) are made for the global batch on every rank
 // from the same generator, so a run with W ranks follows the one-process trajectory within
-// floating-point tolerance (dropout inside the networks draws per rank, so with dropout > 0 the
+// floating-point tolerance (code resets only up to how ties between identical codes fall; dropout inside the networks draws per rank, so with dropout > 0 the
 // trajectories agree in distribution only). Gradients are summed over ranks in buckets, each
 // bucket's all-reduce started from a gradient hook as soon as the bucket is complete, so
 // communication overlaps the rest of the backward pass. A peer that dies or stops answering makes
@@ -21,6 +21,8 @@
 #include <vector>
 
 #include <torch/types.h>
+
+#include "hitmm/tokenizer/quantizer.h"
 
 namespace hitmm {
 
@@ -101,5 +103,8 @@ class GradientReducer {
  private:
   std::shared_ptr<State> state_;
 };
+
+// The quantizers' view of the group (tokenizer/quantizer.h): its sums and its gathers of rows.
+std::shared_ptr<CodebookCollectives> codebook_collectives(std::shared_ptr<ProcessGroup> group);
 
 }  // namespace hitmm
