@@ -7,7 +7,7 @@
 #include "hitmm/data/cmu_pair.h"
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/motion/bvh.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/interaction.h"
 #include "hitmm/motion/interaction_io.h"
 #include "hitmm/motion/skeleton.h"

@@ -2,8 +2,8 @@
 #include <ATen/ATen.h>
 
 #include "bindings.h"
-#include "hitmm/motion/errors.h"
-#include "hitmm/motion/runtime.h"
+#include "hitmm/core/errors.h"
+#include "hitmm/core/runtime.h"
 #include "hitmm/sample/mask_sampler.h"
 
 namespace hitmm::py_bind {

@@ -1,8 +1,22 @@
 # One library target per layer of the architecture; a layer links only the layers above it.
 
+# core: errors, atomic and checked files, module files, runtime (threads), tensor checks, the
+# strict JSON field reader every config uses.
+add_library(hitmm_core STATIC
+  core/runtime.cpp
+  core/atomic_file.cpp
+  core/checked_file.cpp
+  core/module_file.cpp
+  core/tensor_checks.cpp
+  core/json_fields.cpp
+)
+target_include_directories(hitmm_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(hitmm_core PUBLIC torch nlohmann_json::nlohmann_json)
+target_precompile_headers(hitmm_core PRIVATE <torch/torch.h>)
+
 # motion: skeleton, rotations, kinematics, 262-d features, normaliser, Interaction, io.
 add_library(hitmm_motion STATIC
-  motion/runtime.cpp
   motion/skeleton.cpp
   motion/rotations.cpp
   motion/kinematics.cpp
@@ -11,16 +25,11 @@ add_library(hitmm_motion STATIC
   motion/normalizer.cpp
   motion/interaction.cpp
   motion/interaction_io.cpp
-  motion/atomic_file.cpp
-  motion/checked_file.cpp
-  motion/module_file.cpp
   motion/bvh_read.cpp
   motion/bvh_write.cpp
   motion/npy.cpp
-  motion/tensor_checks.cpp
 )
-target_include_directories(hitmm_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hitmm_motion PUBLIC torch PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(hitmm_motion PUBLIC hitmm_core)
 target_precompile_headers(hitmm_motion PRIVATE <ATen/ATen.h>)
 
 # data: InterHuman-format io, procedural generator, CMU BVH-pair import.
@@ -39,8 +48,7 @@ target_precompile_headers(hitmm_data REUSE_FROM hitmm_motion)
 # text: caption tokenizer and vocabulary, text encoders.
 include(text/sources.cmake)
 add_library(hitmm_text STATIC ${HITMM_TEXT_SOURCES})
-target_include_directories(hitmm_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hitmm_text PUBLIC torch PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(hitmm_text PUBLIC hitmm_core)
 target_precompile_headers(hitmm_text PRIVATE <torch/torch.h>)
 
 # tokenizer: the single-person RVQ-VAE shared by both persons.
@@ -74,6 +82,7 @@ target_precompile_headers(hitmm_sample PRIVATE <torch/torch.h>)
 add_library(hitmm_train STATIC
   train/progress.cpp
   train/lr_schedule.cpp
+  train/training_loop.cpp
   train/training_state.cpp
   train/tokenizer_eval.cpp
   train/tokenizer_trainer.cpp
@@ -98,7 +107,7 @@ add_library(hitmm_eval STATIC
   eval/evaluation_report.cpp
   eval/generation_benchmark.cpp
 )
-target_link_libraries(hitmm_eval PUBLIC hitmm_data hitmm_sample PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(hitmm_eval PUBLIC hitmm_data hitmm_sample hitmm_train PRIVATE nlohmann_json::nlohmann_json)
 target_precompile_headers(hitmm_eval PRIVATE <torch/torch.h>)
 
 # The hitmm command.

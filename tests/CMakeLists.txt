@@ -3,24 +3,8 @@ include(GoogleTest)
 
 set(HITMM_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/data)
 
-add_executable(hitmm_tests
-  cpp/test_rotations.cpp
-  cpp/test_kinematics.cpp
-  cpp/test_features.cpp
-  cpp/test_root_relative.cpp
-  cpp/test_interaction.cpp
-  cpp/test_bvh.cpp
-  cpp/test_npy.cpp
-  cpp/test_corrupt_inputs.cpp
-  cpp/test_cmu_pair.cpp
-  cpp/test_dataset.cpp
-)
-target_link_libraries(hitmm_tests PRIVATE hitmm_data GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(hitmm_tests PRIVATE HITMM_TEST_DATA_DIR="${HITMM_TEST_DATA_DIR}")
-target_precompile_headers(hitmm_tests PRIVATE <ATen/ATen.h> <gtest/gtest.h>)
-gtest_discover_tests(hitmm_tests DISCOVERY_MODE PRE_TEST
-  PROPERTIES ENVIRONMENT "HITMM_NUM_THREADS=2")
-
+include(cpp/motion/tests.cmake)
+include(cpp/data/tests.cmake)
 include(cpp/synth/tests.cmake)
 include(cpp/tokenizer/tests.cmake)
 include(cpp/train/tests.cmake)
@@ -28,6 +12,13 @@ include(cpp/text/tests.cmake)
 include(cpp/model/tests.cmake)
 include(cpp/sample/tests.cmake)
 include(cpp/eval/tests.cmake)
+
+# The installed library and its package config, used by an outside project (examples/cpp).
+add_test(NAME install_tree_example
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_tree_example
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_example.cmake)
+set_tests_properties(install_tree_example PROPERTIES TIMEOUT 900 ENVIRONMENT "HITMM_NUM_THREADS=1")
 
 if(HITMM_BUILD_PYTHON)
   add_test(NAME python_tests

@@ -7,7 +7,7 @@
 
 #include "bench_summary.h"
 #include "commands.h"
-#include "hitmm/motion/atomic_file.h"
+#include "hitmm/core/atomic_file.h"
 #include "hitmm/eval/generation_benchmark.h"
 #include "hitmm/train/training_benchmark.h"
 

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "hitmm/motion/atomic_file.h"
+#include "hitmm/core/atomic_file.h"
 
 namespace hitmm::cli {
 

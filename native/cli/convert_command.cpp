@@ -7,8 +7,8 @@
 #include "commands.h"
 #include "hitmm/data/cmu_pair.h"
 #include "hitmm/data/interhuman_files.h"
-#include "hitmm/motion/atomic_file.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/atomic_file.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/interaction_io.h"
 
 namespace hitmm::cli {

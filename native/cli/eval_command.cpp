@@ -5,7 +5,7 @@
 
 #include "commands.h"
 #include "hitmm/eval/evaluation.h"
-#include "hitmm/motion/atomic_file.h"
+#include "hitmm/core/atomic_file.h"
 
 namespace hitmm::cli {
 

@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "commands.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/interaction_io.h"
 #include "hitmm/motion/npy.h"
 #include "hitmm/sample/pipeline.h"

@@ -5,8 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
-#include "hitmm/motion/errors.h"
-#include "hitmm/motion/runtime.h"
+#include "hitmm/core/errors.h"
+#include "hitmm/core/runtime.h"
 
 namespace hitmm::cli {
 

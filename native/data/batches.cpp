@@ -5,7 +5,7 @@
 
 #include <ATen/ATen.h>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
 
 namespace hitmm {

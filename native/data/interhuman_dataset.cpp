@@ -8,8 +8,8 @@
 #include <ATen/ATen.h>
 
 #include "hitmm/data/interhuman_files.h"
-#include "hitmm/motion/atomic_file.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/atomic_file.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
 
 namespace hitmm {

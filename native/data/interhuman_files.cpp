@@ -5,14 +5,14 @@
 
 #include <ATen/ATen.h>
 
-#include "hitmm/motion/atomic_file.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/atomic_file.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/motion/kinematics.h"
 #include "hitmm/motion/npy.h"
 #include "hitmm/motion/rotations.h"
 #include "hitmm/motion/skeleton.h"
-#include "hitmm/motion/tensor_checks.h"
+#include "hitmm/core/tensor_checks.h"
 
 namespace hitmm {
 

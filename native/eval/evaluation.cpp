@@ -11,7 +11,7 @@
 
 #include "hitmm/eval/evaluator.h"
 #include "hitmm/eval/evaluator_trainer.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/model/crossover.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/motion/root_relative.h"

@@ -5,17 +5,15 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
-#include "../model/config_json.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/json_fields.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
-#include "hitmm/motion/module_file.h"
-#include "hitmm/motion/tensor_checks.h"
+#include "hitmm/core/module_file.h"
+#include "hitmm/core/tensor_checks.h"
 #include "hitmm/text/token_batch.h"
 
 namespace hitmm {
 
-using model_config::check_int;
-using model_config::check_real;
 
 void EvaluatorConfig::validate() const {
   const std::string what = "evaluator config";
@@ -24,27 +22,24 @@ void EvaluatorConfig::validate() const {
   check_int(what, word_dims, 1, 4096, "word_dims");
   check_int(what, embed_dims, 1, 4096, "embed_dims");
   check_int(what, max_tokens, 2, kMaxTokensLimit, "max_tokens");
-  check_real(what, temperature, 1e-4, 10.0, false, "temperature");
+  check_real(what, temperature, 1e-4, 10.0, "temperature");
 }
 
 std::string EvaluatorConfig::to_json() const {
-  model_config::Json j{{"name", name},           {"width", width},           {"word_dims", word_dims},
+  Json j{{"name", name},           {"width", width},           {"word_dims", word_dims},
                        {"embed_dims", embed_dims}, {"max_tokens", max_tokens}, {"temperature", temperature}};
   return j.dump(2);
 }
 
 EvaluatorConfig EvaluatorConfig::from_json(const std::string& text, const std::string& source_name) {
-  EvaluatorConfig c;
-  model_config::FieldReader r(text, source_name, "evaluator config");
-  r.text("name", c.name);
-  r.integer("width", c.width);
-  r.integer("word_dims", c.word_dims);
-  r.integer("embed_dims", c.embed_dims);
-  r.integer("max_tokens", c.max_tokens);
-  r.real("temperature", c.temperature);
-  r.finish();
-  c.validate();
-  return c;
+  return read_config<EvaluatorConfig>(text, source_name, "evaluator config", [](FieldReader& r, EvaluatorConfig& c) {
+    r.text("name", c.name);
+    r.integer("width", c.width);
+    r.integer("word_dims", c.word_dims);
+    r.integer("embed_dims", c.embed_dims);
+    r.integer("max_tokens", c.max_tokens);
+    r.real("temperature", c.temperature);
+  });
 }
 
 at::Tensor evaluator_features(const at::Tensor& joints, const at::Tensor& rotations) {

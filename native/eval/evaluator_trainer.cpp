@@ -2,10 +2,7 @@
 
 #include <torch/torch.h>
 
-#include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <deque>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
@@ -13,37 +10,13 @@
 #include "hitmm/data/augment.h"
 #include "hitmm/data/interhuman_dataset.h"
 #include "hitmm/eval/metrics.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/train/train_data.h"
+#include "hitmm/train/training_loop.h"
+#include "hitmm/core/errors.h"
 
 namespace hitmm {
 
 namespace {
-
-constexpr double pi = 3.14159265358979323846;
-
-double learning_rate(const EvaluatorTrainOptions& o, int64_t step) {
-  if (step < o.warmup) return o.lr * static_cast<double>(step + 1) / static_cast<double>(o.warmup);
-  const double t = static_cast<double>(step - o.warmup) / static_cast<double>(std::max<int64_t>(1, o.steps - o.warmup));
-  return o.lr * (0.05 + 0.95 * 0.5 * (1.0 + std::cos(pi * std::min(1.0, t))));
-}
-
-InterHumanDataset load_split(const std::vector<std::string>& roots, const std::string& split) {
-  InterHumanDataset all;
-  bool first = true;
-  for (const auto& root : roots) {
-    DatasetOptions o;
-    o.root = root;
-    o.split = split;
-    auto part = InterHumanDataset::load(o);
-    if (first) {
-      all = std::move(part);
-      first = false;
-    } else {
-      all.append(part);
-    }
-  }
-  return all;
-}
 
 at::Tensor drop_contacts(const at::Tensor& pair) {  // [2, L, 262] -> [L, 516]
   return torch::cat({pair[0].slice(1, 0, 258), pair[1].slice(1, 0, 258)}, 1);
@@ -76,7 +49,7 @@ void EvaluatorTrainOptions::validate() const {
 
 EvalClips load_eval_clips(const std::vector<std::string>& roots, const std::string& split, int64_t max_frames,
                           int64_t max_clips) {
-  const auto dataset = load_split(roots, split);
+  const auto dataset = load_training_data(roots, split, false);
   EvalClips clips;
   for (const auto& clip : dataset.clips()) {
     if (max_clips >= 0 && static_cast<int64_t>(clips.size()) >= max_clips) break;
@@ -95,8 +68,7 @@ EvalClips load_eval_clips(const std::vector<std::string>& roots, const std::stri
 
 EvaluatorTrainResult train_evaluator(const EvaluatorTrainOptions& options) {
   options.validate();
-  const auto start_time = std::chrono::steady_clock::now();
-  const auto train = load_split(options.data, "train");
+  const auto train = load_training_data(options.data, "train", false);
   if (train.size() < 2) throw InvalidArgument("data: the training split needs at least 2 clips");
 
   std::vector<std::string> all_captions;
@@ -124,17 +96,26 @@ EvaluatorTrainResult train_evaluator(const EvaluatorTrainOptions& options) {
   std::iota(order.begin(), order.end(), 0);
   size_t cursor = order.size();
 
-  EvaluatorTrainResult result;
-  std::deque<double> recent;
   const int64_t batch = std::min<int64_t>(options.batch_size, static_cast<int64_t>(train.size()));
-  auto save = [&](int64_t step) {
-    nlohmann::json meta{{"steps", step}, {"seed", options.seed}, {"batch_size", batch}, {"lr", options.lr},
+  auto save = [&](int64_t steps_done, double) {
+    nlohmann::json meta{{"steps", steps_done}, {"seed", options.seed}, {"batch_size", batch}, {"lr", options.lr},
                         {"training_clips", train.size()}, {"data", options.data}};
     evaluator->eval();
     save_evaluator(options.out, evaluator, meta.dump());
     evaluator->train();
   };
-  for (int64_t step = 0; step < options.steps; ++step) {
+  TrainingLoop loop;
+  loop.label = "evaluator";
+  loop.unit = "pairs";
+  loop.schedule = LrSchedule{options.lr, options.warmup, options.steps};
+  loop.last_step = options.steps;
+  loop.batch_size = batch;
+  loop.checkpoint_every = options.save_every;
+  loop.max_minutes = options.max_minutes;
+  loop.clip_grad_norm = 1.0;
+  loop.show = !options.quiet;
+  TrainingHooks hooks;
+  hooks.step = [&](int64_t) {
     std::vector<at::Tensor> features;
     std::vector<std::string> captions;
     for (int64_t b = 0; b < batch; ++b) {
@@ -146,29 +127,19 @@ EvaluatorTrainResult train_evaluator(const EvaluatorTrainOptions& options) {
       features.push_back(drop_contacts(sample.features));
       captions.push_back(sample.caption);
     }
-    for (auto& g : optimizer.param_groups()) g.options().set_lr(learning_rate(options, step));
     auto [x, lengths] = evaluator->pad_batch(features);
     auto loss = evaluator->contrastive_loss(evaluator->encode_text(captions), evaluator->encode_motion(x, lengths),
                                             same_caption_mask(captions));
-    optimizer.zero_grad();
-    loss.backward();
-    torch::nn::utils::clip_grad_norm_(evaluator->parameters(), 1.0);
-    optimizer.step();
-    recent.push_back(loss.item<double>());
-    if (recent.size() > 50) recent.pop_front();
-    result.steps = step + 1;
-    const double minutes =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count() / 60.0;
-    if (!options.quiet && (step % 50 == 0 || step + 1 == options.steps)) {
-      std::fprintf(stderr, "evaluator step %lld/%lld loss %.4f lr %.2e %.1f min\n", static_cast<long long>(step + 1),
-                   static_cast<long long>(options.steps), recent.back(), learning_rate(options, step), minutes);
-    }
-    if ((step + 1) % options.save_every == 0) save(step + 1);
-    if (options.max_minutes > 0 && minutes >= options.max_minutes) break;
-  }
-  result.final_loss = std::accumulate(recent.begin(), recent.end(), 0.0) / static_cast<double>(recent.size());
-  save(result.steps);
+    return StepLoss{loss, {{"loss", loss.item<double>()}}};
+  };
+  hooks.save = save;
+  const auto group = ProcessGroup::connect(DistOptions{});  // one process: the collectives are identities
+  GradientReducer reducer(group, evaluator->parameters());
+  const TrainingLoopResult done = run_training_loop(loop, 0, 0.0, *group, optimizer, reducer, hooks);
   evaluator->eval();
+  EvaluatorTrainResult result;
+  result.steps = done.steps_done;
+  result.final_loss = done.last_loss;
 
   const auto test = load_eval_clips(options.data, "test", options.max_frames);
   result.test_clips = static_cast<int64_t>(test.size());
@@ -177,7 +148,7 @@ EvaluatorTrainResult train_evaluator(const EvaluatorTrainOptions& options) {
     result.test_top = r_precision(evaluator->embed_texts(test.captions), evaluator->embed_motions(test.features),
                                   std::min<int64_t>(32, static_cast<int64_t>(test.size())), eval_rng);
   }
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  result.seconds = done.seconds;
   return result;
 }
 

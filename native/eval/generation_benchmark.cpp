@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <torch/torch.h>
 
-#include "hitmm/motion/errors.h"
-#include "hitmm/motion/runtime.h"
+#include "hitmm/core/errors.h"
+#include "hitmm/core/runtime.h"
 #include "hitmm/sample/pipeline.h"
 #include "hitmm/sample/random_model.h"
 

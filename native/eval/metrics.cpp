@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <numeric>
 
-#include "hitmm/motion/errors.h"
-#include "hitmm/motion/tensor_checks.h"
+#include "hitmm/core/errors.h"
+#include "hitmm/core/tensor_checks.h"
 
 namespace hitmm {
 

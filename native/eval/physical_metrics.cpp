@@ -5,8 +5,8 @@
 #include <numeric>
 
 #include "hitmm/data/data_stats.h"
-#include "hitmm/motion/errors.h"
-#include "hitmm/motion/tensor_checks.h"
+#include "hitmm/core/errors.h"
+#include "hitmm/core/tensor_checks.h"
 
 namespace hitmm {
 

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "dropout.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 
 namespace hitmm {
 

@@ -3,43 +3,38 @@
 #include <ATen/CPUGeneratorImpl.h>
 #include <torch/torch.h>
 
-#include "config_json.h"
+#include "hitmm/core/json_fields.h"
 #include "dropout.h"
 #include "model_checks.h"
 
 namespace hitmm {
 
-using model_config::check_int;
-using model_config::check_real;
 
 void LengthEstimatorConfig::validate() const {
   const std::string what = "length estimator config";
   if (name.empty()) throw InvalidArgument(what + ": name must not be empty");
   check_int(what, cond_dim, 1, 65536, "cond_dim");
   check_int(what, hidden, 1, 65536, "hidden");
-  check_real(what, dropout, 0.0, 1.0, true, "dropout");
+  check_real(what, dropout, 0.0, 1.0, "dropout", false, true);
   check_int(what, min_tokens, 1, 65536, "min_tokens");
   check_int(what, max_tokens, min_tokens, 65536, "max_tokens");
 }
 
 std::string LengthEstimatorConfig::to_json() const {
-  model_config::Json j{{"name", name},       {"cond_dim", cond_dim},     {"hidden", hidden},
+  Json j{{"name", name},       {"cond_dim", cond_dim},     {"hidden", hidden},
                        {"dropout", dropout}, {"min_tokens", min_tokens}, {"max_tokens", max_tokens}};
   return j.dump(2);
 }
 
 LengthEstimatorConfig LengthEstimatorConfig::from_json(const std::string& text, const std::string& source_name) {
-  LengthEstimatorConfig c;
-  model_config::FieldReader r(text, source_name, "length estimator config");
-  r.text("name", c.name);
-  r.integer("cond_dim", c.cond_dim);
-  r.integer("hidden", c.hidden);
-  r.real("dropout", c.dropout);
-  r.integer("min_tokens", c.min_tokens);
-  r.integer("max_tokens", c.max_tokens);
-  r.finish();
-  c.validate();
-  return c;
+  return read_config<LengthEstimatorConfig>(text, source_name, "length estimator config", [](FieldReader& r, LengthEstimatorConfig& c) {
+    r.text("name", c.name);
+    r.integer("cond_dim", c.cond_dim);
+    r.integer("hidden", c.hidden);
+    r.real("dropout", c.dropout);
+    r.integer("min_tokens", c.min_tokens);
+    r.integer("max_tokens", c.max_tokens);
+  });
 }
 
 LengthEstimatorImpl::LengthEstimatorImpl(const LengthEstimatorConfig& config)

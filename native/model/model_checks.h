@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "hitmm/motion/errors.h"
-#include "hitmm/motion/tensor_checks.h"
+#include "hitmm/core/errors.h"
+#include "hitmm/core/tensor_checks.h"
 
 namespace hitmm {
 

@@ -3,39 +3,34 @@
 #include <ATen/CPUGeneratorImpl.h>
 #include <torch/torch.h>
 
-#include "config_json.h"
+#include "hitmm/core/json_fields.h"
 #include "dropout.h"
 #include "hitmm/motion/features.h"
 #include "model_checks.h"
 
 namespace hitmm {
 
-using model_config::check_int;
-using model_config::check_real;
 
 void PlacementConfig::validate() const {
   const std::string what = "placement estimator config";
   if (name.empty()) throw InvalidArgument(what + ": name must not be empty");
   check_int(what, cond_dim, 1, 65536, "cond_dim");
   check_int(what, hidden, 1, 65536, "hidden");
-  check_real(what, dropout, 0.0, 1.0, true, "dropout");
+  check_real(what, dropout, 0.0, 1.0, "dropout", false, true);
 }
 
 std::string PlacementConfig::to_json() const {
-  model_config::Json j{{"name", name}, {"cond_dim", cond_dim}, {"hidden", hidden}, {"dropout", dropout}};
+  Json j{{"name", name}, {"cond_dim", cond_dim}, {"hidden", hidden}, {"dropout", dropout}};
   return j.dump(2);
 }
 
 PlacementConfig PlacementConfig::from_json(const std::string& text, const std::string& source_name) {
-  PlacementConfig c;
-  model_config::FieldReader r(text, source_name, "placement estimator config");
-  r.text("name", c.name);
-  r.integer("cond_dim", c.cond_dim);
-  r.integer("hidden", c.hidden);
-  r.real("dropout", c.dropout);
-  r.finish();
-  c.validate();
-  return c;
+  return read_config<PlacementConfig>(text, source_name, "placement estimator config", [](FieldReader& r, PlacementConfig& c) {
+    r.text("name", c.name);
+    r.integer("cond_dim", c.cond_dim);
+    r.integer("hidden", c.hidden);
+    r.real("dropout", c.dropout);
+  });
 }
 
 PlacementEstimatorImpl::PlacementEstimatorImpl(const PlacementConfig& config)

@@ -2,8 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "hitmm/motion/errors.h"
-#include "hitmm/motion/module_file.h"
+#include "hitmm/core/errors.h"
+#include "hitmm/core/module_file.h"
 
 namespace hitmm {
 

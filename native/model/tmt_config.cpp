@@ -1,13 +1,9 @@
 #include "hitmm/model/tmt_config.h"
 
-#include "config_json.h"
+#include "hitmm/core/json_fields.h"
 
 namespace hitmm {
 
-using model_config::check_int;
-using model_config::check_real;
-using model_config::FieldReader;
-using model_config::Json;
 
 namespace {
 
@@ -23,14 +19,14 @@ void validate_common(const Config& c, const std::string& what) {
                           " must be an even multiple of heads = " + std::to_string(c.heads));
   }
   check_int(what, c.ff, 1, 65536, "ff");
-  check_real(what, c.dropout, 0.0, 1.0, true, "dropout");
+  check_real(what, c.dropout, 0.0, 1.0, "dropout", false, true);
   check_int(what, c.n_codes, 2, 65536, "n_codes");
   check_int(what, c.cond_dim, 1, 65536, "cond_dim");
   check_int(what, c.max_tokens, 2, 65536, "max_tokens");
   if (c.max_tokens % 2 != 0) {
     throw InvalidArgument(what + ": max_tokens = " + std::to_string(c.max_tokens) + " must be even");
   }
-  check_real(what, c.cond_drop_prob, 0.0, 1.0, true, "cond_drop_prob");
+  check_real(what, c.cond_drop_prob, 0.0, 1.0, "cond_drop_prob", false, true);
 }
 
 template <typename Config>
@@ -73,12 +69,7 @@ void TmtConfig::validate() const { validate_common(*this, "TMT config"); }
 std::string TmtConfig::to_json() const { return common_json(*this).dump(2); }
 
 TmtConfig TmtConfig::from_json(const std::string& text, const std::string& source_name) {
-  TmtConfig c;
-  FieldReader r(text, source_name, "TMT config");
-  read_common(r, c);
-  r.finish();
-  c.validate();
-  return c;
+  return read_config<TmtConfig>(text, source_name, "TMT config", [](FieldReader& r, TmtConfig& c) { read_common(r, c); });
 }
 
 TmtConfig TmtConfig::paper() {
@@ -109,14 +100,11 @@ std::string TrtConfig::to_json() const {
 }
 
 TrtConfig TrtConfig::from_json(const std::string& text, const std::string& source_name) {
-  TrtConfig c;
-  FieldReader r(text, source_name, "TRT config");
-  read_common(r, c);
-  r.integer("n_quantizers", c.n_quantizers);
-  r.integer("filled_layers", c.filled_layers);
-  r.finish();
-  c.validate();
-  return c;
+  return read_config<TrtConfig>(text, source_name, "TRT config", [](FieldReader& r, TrtConfig& c) {
+    read_common(r, c);
+    r.integer("n_quantizers", c.n_quantizers);
+    r.integer("filled_layers", c.filled_layers);
+  });
 }
 
 TrtConfig TrtConfig::paper() {

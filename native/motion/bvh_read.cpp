@@ -5,9 +5,9 @@
 #include <string_view>
 #include <system_error>
 
-#include "hitmm/motion/atomic_file.h"
+#include "hitmm/core/atomic_file.h"
 #include "hitmm/motion/bvh.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 
 namespace hitmm {
 namespace {

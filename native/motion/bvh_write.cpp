@@ -4,9 +4,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "hitmm/motion/atomic_file.h"
+#include "hitmm/core/atomic_file.h"
 #include "hitmm/motion/bvh.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/skeleton.h"
 
 namespace hitmm {

@@ -2,11 +2,11 @@
 
 #include <ATen/ATen.h>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/motion/kinematics.h"
 #include "hitmm/motion/skeleton.h"
-#include "hitmm/motion/tensor_checks.h"
+#include "hitmm/core/tensor_checks.h"
 
 namespace hitmm {
 

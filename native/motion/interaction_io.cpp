@@ -6,9 +6,9 @@
 #include <ATen/ATen.h>
 #include <nlohmann/json.hpp>
 
-#include "hitmm/motion/atomic_file.h"
+#include "hitmm/core/atomic_file.h"
 #include "hitmm/motion/bvh.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/motion/kinematics.h"
 #include "hitmm/motion/skeleton.h"

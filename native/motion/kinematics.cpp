@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/rotations.h"
 #include "hitmm/motion/skeleton.h"
 

@@ -5,9 +5,9 @@
 #include <ATen/ATen.h>
 #include <nlohmann/json.hpp>
 
-#include "hitmm/motion/atomic_file.h"
-#include "hitmm/motion/errors.h"
-#include "hitmm/motion/tensor_checks.h"
+#include "hitmm/core/atomic_file.h"
+#include "hitmm/core/errors.h"
+#include "hitmm/core/tensor_checks.h"
 
 namespace hitmm {
 

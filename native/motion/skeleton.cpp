@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 
 namespace hitmm {
 

@@ -4,9 +4,9 @@
 
 #include <algorithm>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/skeleton.h"
-#include "hitmm/motion/tensor_checks.h"
+#include "hitmm/core/tensor_checks.h"
 
 namespace hitmm {
 

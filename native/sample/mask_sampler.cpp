@@ -6,8 +6,8 @@
 
 #include "hitmm/model/crossover.h"
 #include "hitmm/model/masking.h"
-#include "hitmm/motion/errors.h"
-#include "hitmm/motion/tensor_checks.h"
+#include "hitmm/core/errors.h"
+#include "hitmm/core/tensor_checks.h"
 #include "hitmm/sample/token_sampling.h"
 
 namespace hitmm {

@@ -3,7 +3,7 @@
 #include <ATen/ATen.h>
 
 #include "hitmm/model/crossover.h"
-#include "hitmm/motion/tensor_checks.h"
+#include "hitmm/core/tensor_checks.h"
 #include "hitmm/sample/token_sampling.h"
 
 namespace hitmm {

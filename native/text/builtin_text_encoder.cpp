@@ -6,7 +6,7 @@
 #include <fstream>
 #include <utility>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 
 namespace hitmm {
 

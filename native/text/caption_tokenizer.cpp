@@ -2,7 +2,7 @@
 
 #include <cstdint>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 
 namespace hitmm {
 

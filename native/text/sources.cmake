@@ -1,7 +1,6 @@
 # Sources of the text layer (caption tokenizer and vocabulary, text encoders).
 set(HITMM_TEXT_SOURCES
   text/caption_tokenizer.cpp
-  text/text_file.cpp
   text/vocabulary.cpp
   text/token_batch.cpp
   text/text_config.cpp

@@ -1,44 +1,30 @@
 #include "hitmm/text/text_config.h"
 
-#include <cmath>
-#include <nlohmann/json.hpp>
-
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/json_fields.h"
 #include "hitmm/text/vocabulary.h"
 
 namespace hitmm {
 
 namespace {
 
-using Json = nlohmann::json;
-
-void check_int(int64_t value, int64_t lo, int64_t hi, const std::string& field) {
-  if (value < lo || value > hi) {
-    throw InvalidArgument("text encoder config: " + field + " = " + std::to_string(value) +
-                          " is outside the allowed range [" + std::to_string(lo) + ", " +
-                          std::to_string(hi) + "]");
-  }
-}
+const char* const what = "text encoder config";
 
 }  // namespace
 
 void TextEncoderConfig::validate() const {
-  check_int(vocab_size, kNumSpecialTokens + 1, int64_t{1} << 24, "vocab_size");
-  check_int(width, 1, 4096, "width");
-  check_int(n_layers, 1, 48, "n_layers");
-  check_int(n_heads, 1, 64, "n_heads");
+  check_int(what, vocab_size, kNumSpecialTokens + 1, int64_t{1} << 24, "vocab_size");
+  check_int(what, width, 1, 4096, "width");
+  check_int(what, n_layers, 1, 48, "n_layers");
+  check_int(what, n_heads, 1, 64, "n_heads");
   if (width % n_heads != 0) {
-    throw InvalidArgument("text encoder config: width = " + std::to_string(width) +
+    throw InvalidArgument(std::string(what) + ": width = " + std::to_string(width) +
                           " must be a multiple of n_heads = " + std::to_string(n_heads));
   }
-  check_int(ffn_width, 1, 65536, "ffn_width");
-  check_int(max_tokens, 2, kMaxTokensLimit, "max_tokens");
-  if (!std::isfinite(dropout) || dropout < 0.0 || dropout >= 1.0) {
-    throw InvalidArgument("text encoder config: dropout = " + std::to_string(dropout) +
-                          " is outside the allowed range [0, 1)");
-  }
+  check_int(what, ffn_width, 1, 65536, "ffn_width");
+  check_int(what, max_tokens, 2, kMaxTokensLimit, "max_tokens");
+  check_real(what, dropout, 0.0, 1.0, "dropout", false, true);
   if (pooling != "mean" && pooling != "cls") {
-    throw InvalidArgument("text encoder config: pooling = \"" + pooling +
+    throw InvalidArgument(std::string(what) + ": pooling = \"" + pooling +
                           "\" is not allowed: use \"mean\" or \"cls\"");
   }
 }
@@ -52,52 +38,16 @@ std::string TextEncoderConfig::to_json() const {
 
 TextEncoderConfig TextEncoderConfig::from_json(const std::string& text,
                                                const std::string& source_name) {
-  auto fail = [&](const std::string& what) -> FormatError {
-    return FormatError(source_name + ": text encoder config " + what);
-  };
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    throw fail(std::string("is not valid JSON (") + e.what() + ")");
-  }
-  if (!j.is_object()) throw fail("must be a JSON object");
-  TextEncoderConfig c;
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string& key = it.key();
-    const Json& v = it.value();
-    auto integer = [&](int64_t& out) {
-      if (!v.is_number_integer()) throw fail("field " + key + " must be an integer");
-      out = v.get<int64_t>();
-    };
-    if (key == "vocab_size") {
-      integer(c.vocab_size);
-    } else if (key == "width") {
-      integer(c.width);
-    } else if (key == "n_layers") {
-      integer(c.n_layers);
-    } else if (key == "n_heads") {
-      integer(c.n_heads);
-    } else if (key == "ffn_width") {
-      integer(c.ffn_width);
-    } else if (key == "max_tokens") {
-      integer(c.max_tokens);
-    } else if (key == "dropout") {
-      if (!v.is_number()) throw fail("field dropout must be a number");
-      c.dropout = v.get<double>();
-    } else if (key == "pooling") {
-      if (!v.is_string()) throw fail("field pooling must be a string");
-      c.pooling = v.get<std::string>();
-    } else {
-      throw fail("field " + key + " is not a text encoder config field");
-    }
-  }
-  try {
-    c.validate();
-  } catch (const InvalidArgument& e) {
-    throw FormatError(source_name + ": " + e.what());
-  }
-  return c;
+  return read_config<TextEncoderConfig>(text, source_name, what, [](FieldReader& r, TextEncoderConfig& c) {
+    r.integer("vocab_size", c.vocab_size);
+    r.integer("width", c.width);
+    r.integer("n_layers", c.n_layers);
+    r.integer("n_heads", c.n_heads);
+    r.integer("ffn_width", c.ffn_width);
+    r.integer("max_tokens", c.max_tokens);
+    r.real("dropout", c.dropout);
+    r.text("pooling", c.pooling);
+  });
 }
 
 bool operator==(const TextEncoderConfig& a, const TextEncoderConfig& b) {

@@ -3,15 +3,14 @@
 #include <ATen/CPUGeneratorImpl.h>
 #include <torch/nn/functional/activation.h>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/text/vocabulary.h"
-#include "shape_string.h"
+#include "hitmm/core/tensor_checks.h"
 
 namespace hitmm {
 
 namespace {
 
-using text_detail::shape_string;
 
 }  // namespace
 

@@ -3,14 +3,13 @@
 #include <fstream>
 #include <utility>
 
-#include "hitmm/motion/errors.h"
-#include "shape_string.h"
+#include "hitmm/core/errors.h"
+#include "hitmm/core/tensor_checks.h"
 
 namespace hitmm {
 
 namespace {
 
-using text_detail::shape_string;
 
 torch::jit::Module load_module(const std::string& path) {
   if (path.empty()) throw InvalidArgument("module_path: must not be empty");

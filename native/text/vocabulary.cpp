@@ -4,9 +4,9 @@
 #include <nlohmann/json.hpp>
 #include <utility>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/text/caption_tokenizer.h"
-#include "text_file.h"
+#include "hitmm/core/atomic_file.h"
 
 namespace hitmm {
 
@@ -181,11 +181,11 @@ Vocabulary Vocabulary::from_json(const std::string& text, const std::string& sou
 }
 
 void Vocabulary::save(const std::string& path) const {
-  text_detail::write_text_file_atomic(path, to_json());
+  write_file_atomic(path, to_json());
 }
 
 Vocabulary Vocabulary::load(const std::string& path) {
-  return from_json(text_detail::read_text_file(path), path);
+  return from_json(read_file(path), path);
 }
 
 bool operator==(const Vocabulary& a, const Vocabulary& b) {

@@ -2,7 +2,7 @@
 
 #include "hitmm/motion/features.h"
 #include "hitmm/motion/root_relative.h"
-#include "hitmm/motion/tensor_checks.h"
+#include "hitmm/core/tensor_checks.h"
 
 namespace hitmm {
 

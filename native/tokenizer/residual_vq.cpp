@@ -2,8 +2,8 @@
 
 #include <ATen/ATen.h>
 
-#include "hitmm/motion/errors.h"
-#include "hitmm/motion/tensor_checks.h"
+#include "hitmm/core/errors.h"
+#include "hitmm/core/tensor_checks.h"
 
 namespace hitmm {
 

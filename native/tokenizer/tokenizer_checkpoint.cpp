@@ -2,10 +2,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
-#include "hitmm/motion/module_file.h"
-#include "hitmm/motion/tensor_checks.h"
+#include "hitmm/core/module_file.h"
+#include "hitmm/core/tensor_checks.h"
 
 namespace hitmm {
 

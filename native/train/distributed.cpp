@@ -9,7 +9,7 @@
 #include <exception>
 #include <mutex>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 
 namespace hitmm {
 

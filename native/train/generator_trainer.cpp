@@ -1,10 +1,8 @@
 #include "hitmm/train/generator_trainer.h"
 
-#include <deque>
 #include <filesystem>
 #include <functional>
 #include <map>
-#include <numeric>
 
 #include <nlohmann/json.hpp>
 #include <torch/torch.h>
@@ -13,15 +11,14 @@
 #include "hitmm/model/crossover.h"
 #include "hitmm/model/masking.h"
 #include "hitmm/model/stage_files.h"
-#include "hitmm/motion/atomic_file.h"
-#include "hitmm/motion/errors.h"
-#include "hitmm/motion/runtime.h"
+#include "hitmm/core/atomic_file.h"
+#include "hitmm/core/errors.h"
+#include "hitmm/core/runtime.h"
 #include "hitmm/sample/model_dir.h"
 #include "hitmm/text/builtin_text_encoder.h"
 #include "hitmm/tokenizer/quantizer.h"
 #include "hitmm/tokenizer/tokenizer_checkpoint.h"
-#include "hitmm/train/lr_schedule.h"
-#include "hitmm/train/progress.h"
+#include "hitmm/train/training_loop.h"
 #include "hitmm/train/token_dataset.h"
 #include "hitmm/train/train_data.h"
 #include "hitmm/train/training_state.h"
@@ -408,56 +405,42 @@ GeneratorTrainResult train_generator_stage(const GeneratorTrainOptions& o) {
     step = info.step;
     seconds_before = info.seconds;
   }
-  ProgressBar bar(stage_name(o.stage), step, o.steps, "sequences");
-  auto trained_seconds = [&] { return seconds_before + bar.elapsed_seconds(); };
-  auto save_state = [&] {
+  TrainingLoop loop;
+  loop.label = stage_name(o.stage);
+  loop.unit = "sequences";
+  loop.schedule = LrSchedule{o.lr, o.warmup, o.steps};
+  loop.last_step = o.stop_after >= 0 ? std::min(o.stop_after, o.steps) : o.steps;
+  loop.batch_size = o.batch_size;
+  loop.checkpoint_every = o.checkpoint_every;
+  loop.max_minutes = o.max_minutes;
+  loop.clip_grad_norm = 1.0;
+  loop.show = main_rank && !o.quiet;
+  TrainingHooks hooks;
+  hooks.step = [&](int64_t at) {
+    auto batch = tokens.batch(o.batch_size, o.seed, at, o.stage == GeneratorStage::length ? 0 : o.crop_tokens);
+    torch::manual_seed(step_seed(o.seed, at));  // the text encoder's dropout
+    stage.reseed_dropout(step_seed(o.seed, at) + 7);
+    auto losses = stage.loss(batch, generator, rows);
+    StepLoss out{losses.front().second, {}, 1};  // the loss shares summed, the other figures averaged
+    for (const auto& [name, value] : losses) out.values.emplace_back(name, value.item<double>());
+    return out;
+  };
+  hooks.save = [&](int64_t steps_done, double seconds) {
     if (!main_rank) return;
-    TrainingStateInfo info{kind, stage.config_json, "", Json{{"run", identity}}.dump(), step, trained_seconds()};
+    TrainingStateInfo info{kind, stage.config_json, "", Json{{"run", identity}}.dump(), steps_done, seconds};
     save_training_state(state_path, info, *stage.modules, optimizer, generator);
   };
-
-  const LrSchedule schedule{o.lr, o.warmup, o.steps};
-  const int64_t last = o.stop_after >= 0 ? std::min(o.stop_after, o.steps) : o.steps;
-  std::deque<double> recent;
-  const bool show = main_rank && !o.quiet;
   stage.modules->train();
-  while (step < last) {
-    if (agreed_stop(*group, o.max_minutes > 0 && trained_seconds() > o.max_minutes * 60)) break;
-    auto batch = tokens.batch(o.batch_size, o.seed, step, o.stage == GeneratorStage::length ? 0 : o.crop_tokens);
-    torch::manual_seed(step_seed(o.seed, step));  // the text encoder's dropout
-    stage.reseed_dropout(step_seed(o.seed, step) + 7);
-    set_learning_rate(optimizer, schedule.at(step));
-    auto losses = stage.loss(batch, generator, rows);
-    optimizer.zero_grad();
-    reducer.arm();
-    losses.front().second.backward();
-    reducer.finish();
-    torch::nn::utils::clip_grad_norm_(stage.modules->parameters(), 1.0);
-    optimizer.step();
-    ++step;
-    std::vector<std::pair<std::string, double>> values;
-    for (const auto& [name, value] : losses) values.emplace_back(name, value.item<double>());
-    sum_over_ranks(*group, values, 1);  // the loss shares summed, the other figures averaged
-    recent.push_back(values.front().second);
-    if (recent.size() > 50) recent.pop_front();
-    if (show) {
-      bar.update(step, o.batch_size, values);
-    } else {
-      bar.count(o.batch_size);
-    }
-    if (step % o.checkpoint_every == 0) save_state();
-  }
-  if (show) bar.finish();
-  save_state();
+  const TrainingLoopResult done = run_training_loop(loop, step, seconds_before, *group, optimizer, reducer, hooks);
   GeneratorTrainResult result;
-  result.steps_done = step;
-  result.finished = step >= o.steps;
-  result.seconds = trained_seconds();
-  result.sequences_per_second = bar.items_per_second();
-  result.last_loss = recent.empty() ? 0.0 : std::accumulate(recent.begin(), recent.end(), 0.0) / recent.size();
+  result.steps_done = done.steps_done;
+  result.finished = done.finished;
+  result.seconds = done.seconds;
+  result.sequences_per_second = done.items_per_second;
+  result.last_loss = done.last_loss;
   stage.modules->eval();
   if (!main_rank) return result;
-  Json run = {{"run", identity}, {"steps_done", step}, {"finished", result.finished},
+  Json run = {{"run", identity}, {"steps_done", result.steps_done}, {"finished", result.finished},
               {"seconds", result.seconds}, {"last_loss", result.last_loss}};
   const Json init = init_recipe(o);
   if (!init.is_null()) run["init"] = init;

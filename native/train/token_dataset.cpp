@@ -9,7 +9,7 @@
 
 #include "hitmm/data/augment.h"
 #include "hitmm/model/crossover.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/tokenizer/motion_tokenizer.h"
 

@@ -6,14 +6,13 @@
 #include <torch/torch.h>
 
 #include "hitmm/data/batches.h"
-#include "hitmm/motion/atomic_file.h"
-#include "hitmm/motion/errors.h"
-#include "hitmm/motion/runtime.h"
+#include "hitmm/core/atomic_file.h"
+#include "hitmm/core/errors.h"
+#include "hitmm/core/runtime.h"
 #include "hitmm/tokenizer/quantizer.h"
 #include "hitmm/tokenizer/tokenizer_checkpoint.h"
-#include "hitmm/train/lr_schedule.h"
-#include "hitmm/train/progress.h"
 #include "hitmm/train/train_data.h"
+#include "hitmm/train/training_loop.h"
 #include "hitmm/train/training_state.h"
 
 namespace hitmm {
@@ -114,16 +113,11 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
   batches.rows_end = shard.end;
   Prefetcher<WindowBatch> fetch(
       [&](int64_t k) { return make_window_batch(train, normalizer, batches, k); }, step);
-  const LrSchedule schedule{options.lr, options.warmup, options.steps};
-  const int64_t last = options.stop_after >= 0 ? std::min(options.stop_after, options.steps)
-                                               : options.steps;
-  ProgressBar bar("tokenizer", step, options.steps, "windows");
-  auto trained_seconds = [&] { return seconds_before + bar.elapsed_seconds(); };
   const bool show = main_rank && !options.quiet;
-  auto save_state = [&] {
+  auto save_state = [&](int64_t steps_done, double seconds) {
     if (!main_rank) return;
     TrainingStateInfo info{state_kind, config.to_json(), normalizer.to_json(),
-                           nlohmann::json{{"run", identity}}.dump(), step, trained_seconds()};
+                           nlohmann::json{{"run", identity}}.dump(), steps_done, seconds};
     save_training_state(state_path, info, *model, optimizer, generator);
   };
   auto evaluate = [&](int64_t max_clips) {
@@ -131,42 +125,39 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
     for (auto& [root, data] : extra) evals.push_back(evaluate_tokenizer(model, data, normalizer, root));
     return evals;
   };
+  TrainingLoop loop;
+  loop.label = "tokenizer";
+  loop.unit = "windows";
+  loop.schedule = LrSchedule{options.lr, options.warmup, options.steps};
+  loop.last_step = options.stop_after >= 0 ? std::min(options.stop_after, options.steps) : options.steps;
+  loop.batch_size = options.batch_size;
+  loop.checkpoint_every = options.checkpoint_every;
+  loop.max_minutes = options.max_minutes;
+  loop.show = show;
+  TrainingHooks hooks;
+  hooks.step = [&](int64_t) {
+    WindowBatch batch = fetch.next();
+    auto out = model->forward(batch.windows, mean, std, generator);
+    return StepLoss{out.losses.total, out.losses.values()};  // this rank's shares
+  };
+  hooks.save = save_state;
+  hooks.after_step = [&](int64_t done, ProgressBar& bar) {
+    if (main_rank && done % options.eval_every == 0 && done < options.steps) {
+      for (const auto& e : evaluate(options.eval_clips)) bar.note("eval @" + std::to_string(done) + " " + e.summary());
+    }
+  };
 
   model->train();
+  const TrainingLoopResult done = run_training_loop(loop, step, seconds_before, *group, optimizer, reducer, hooks);
   TokenizerTrainResult result;
-  while (step < last) {
-    if (agreed_stop(*group, options.max_minutes > 0 && trained_seconds() > options.max_minutes * 60)) break;
-    WindowBatch batch = fetch.next();
-    set_learning_rate(optimizer, schedule.at(step));
-    auto out = model->forward(batch.windows, mean, std, generator);
-    optimizer.zero_grad();
-    reducer.arm();
-    out.losses.total.backward();  // this rank's share of the whole batch's loss
-    reducer.finish();              // the gradients summed over the ranks
-    optimizer.step();
-    ++step;
-    auto values = out.losses.values();  // this rank's shares -> the whole batch's (every rank calls it)
-    sum_over_ranks(*group, values);
-    if (show) {
-      bar.update(step, options.batch_size, values);
-    } else {
-      bar.count(options.batch_size);
-    }
-    if (step % options.checkpoint_every == 0) save_state();
-    if (main_rank && step % options.eval_every == 0 && step < options.steps) {
-      for (const auto& e : evaluate(options.eval_clips)) bar.note("eval @" + std::to_string(step) + " " + e.summary());
-    }
-  }
-  if (show) bar.finish();
-  save_state();
-  result.steps_done = step;
-  result.finished = step >= options.steps;
-  result.seconds = trained_seconds();
-  result.windows_per_second = bar.items_per_second();
+  result.steps_done = done.steps_done;
+  result.finished = done.finished;
+  result.seconds = done.seconds;
+  result.windows_per_second = done.items_per_second;
   if (!main_rank) return result;
   result.evals = evaluate(-1);
-  write_evals(eval_path, result.evals, step);
-  nlohmann::json metadata = {{"run", identity}, {"steps_done", step}, {"finished", result.finished},
+  write_evals(eval_path, result.evals, result.steps_done);
+  nlohmann::json metadata = {{"run", identity}, {"steps_done", result.steps_done}, {"finished", result.finished},
                              {"seconds", result.seconds}};
   save_tokenizer(model_path, model, normalizer.to_json(), metadata.dump());
   return result;

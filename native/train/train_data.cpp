@@ -2,13 +2,14 @@
 
 namespace hitmm {
 
-InterHumanDataset load_training_data(const std::vector<std::string>& roots, const std::string& split) {
+InterHumanDataset load_training_data(const std::vector<std::string>& roots, const std::string& split,
+                                     bool skip_bad) {
   InterHumanDataset merged;
   for (size_t i = 0; i < roots.size(); ++i) {
     DatasetOptions o;
     o.root = roots[i];
     o.split = split;
-    o.skip_bad = true;
+    o.skip_bad = skip_bad;
     auto part = InterHumanDataset::load(o);
     if (i == 0) {
       merged = std::move(part);
@@ -17,12 +18,6 @@ InterHumanDataset load_training_data(const std::vector<std::string>& roots, cons
     }
   }
   return merged;
-}
-
-void set_learning_rate(torch::optim::AdamW& optimizer, double lr) {
-  for (auto& group : optimizer.param_groups()) {
-    static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
-  }
 }
 
 }  // namespace hitmm

@@ -6,10 +6,10 @@
 #include <nlohmann/json.hpp>
 #include <torch/torch.h>
 
-#include "hitmm/motion/atomic_file.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/atomic_file.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
-#include "hitmm/motion/runtime.h"
+#include "hitmm/core/runtime.h"
 #include "hitmm/model/cfg.h"
 #include "hitmm/model/masking.h"
 #include "hitmm/model/tmt.h"

@@ -7,8 +7,8 @@
 #include <torch/serialize/input-archive.h>
 #include <torch/serialize/output-archive.h>
 
-#include "hitmm/motion/checked_file.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/checked_file.h"
+#include "hitmm/core/errors.h"
 
 namespace hitmm {
 

@@ -11,12 +11,12 @@
 #include <thread>
 
 #include "hitmm/data/interhuman_files.h"
-#include "hitmm/motion/atomic_file.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/atomic_file.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/motion/npy.h"
 #include "hitmm/motion/skeleton.h"
-#include "hitmm/motion/tensor_checks.h"
+#include "hitmm/core/tensor_checks.h"
 
 namespace hitmm {
 

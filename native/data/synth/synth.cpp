@@ -3,7 +3,7 @@
 
 #include <ATen/ATen.h>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "synth_captions.h"
 #include "synth_kinds.h"
 

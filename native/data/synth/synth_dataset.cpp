@@ -9,8 +9,8 @@
 
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/data/synth.h"
-#include "hitmm/motion/atomic_file.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/atomic_file.h"
+#include "hitmm/core/errors.h"
 #include "synth_math.h"
 
 namespace hitmm {

@@ -10,7 +10,7 @@
 #include "eval_test_support.h"
 #include "hitmm/eval/evaluation.h"
 #include "hitmm/eval/evaluator_trainer.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "../sample/tiny_model.h"
 #include "../test_errors.h"
 

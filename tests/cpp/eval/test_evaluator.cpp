@@ -9,7 +9,7 @@
 #include "eval_test_support.h"
 #include "hitmm/eval/evaluator.h"
 #include "hitmm/eval/evaluator_trainer.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/motion/interaction.h"
 #include "../test_errors.h"

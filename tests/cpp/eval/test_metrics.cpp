@@ -6,7 +6,7 @@
 #include <random>
 
 #include "hitmm/eval/metrics.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "../test_errors.h"
 
 namespace hitmm {

@@ -3,7 +3,7 @@
 #include <torch/torch.h>
 
 #include "hitmm/eval/physical_metrics.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/kinematics.h"
 #include "hitmm/motion/rotations.h"
 #include "hitmm/motion/skeleton.h"

@@ -2,7 +2,7 @@
 #include <torch/torch.h>
 
 #include "hitmm/model/length_estimator.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/tokenizer/quantizer.h"
 #include "model_test_support.h"
 
@@ -22,12 +22,12 @@ TEST(LengthEstimator, BinsAndConfig) {
   EXPECT_EQ(def.n_bins(), 73);  // 3..75 tokens = 12..300 frames at x4
   EXPECT_EQ(LengthEstimatorConfig::from_json(def.to_json(), "len.json").to_json(), def.to_json());
   EXPECT_THROW(LengthEstimatorConfig::from_json(R"({"bins": 3})", "len.json"), FormatError);
-  expect_invalid([] { LengthEstimatorConfig::from_json(R"({"min_tokens": 80})", "len.json"); }, "max_tokens");
+  test::expect_error<FormatError>([] { LengthEstimatorConfig::from_json(R"({"min_tokens": 80})", "len.json"); }, {"len.json", "max_tokens"});
   LengthEstimator est(tiny_config());
   EXPECT_TRUE(torch::equal(est->length_to_bin(longs({1, 3, 10, 75, 90})), longs({0, 0, 7, 72, 72})));
   EXPECT_TRUE(torch::equal(est->bin_to_length(longs({0, 72})), longs({3, 75})));
-  expect_invalid([&] { est->forward(torch::zeros({2, 7})); }, "cond");
-  expect_invalid([&] { est->loss(torch::zeros({2, 8}), longs({4})); }, "lengths");
+  test::expect_error<InvalidArgument>([&] { est->forward(to}, {"cond"});
+  test::expect_error<InvalidArgument>([&] { est->loss(torch::zeros({}, {"lengths"});
 }
 
 // Two conditions mapped to 10 and 60 tokens: after 100 Adam steps the loss is below 0.05, argmax
@@ -51,7 +51,7 @@ TEST(LengthEstimator, TinyModelLearnsAToyMapping) {
   EXPECT_TRUE(torch::equal(est->sample_lengths(conds, gen, 0.1), lengths));
   auto g1 = seeded_generator(4), g2 = seeded_generator(4);
   EXPECT_TRUE(torch::equal(est->sample_lengths(conds, g1, 5.0), est->sample_lengths(conds, g2, 5.0)));
-  expect_invalid([&] { est->sample_lengths(conds, gen, 0.0); }, "temperature");
+  test::expect_error<InvalidArgument>([&] { est->sample_lengt}, {"temperature"});
 }
 
 }  // namespace

@@ -82,7 +82,7 @@ TEST(Masking, CrossEntropyCountsOnlyMaskedPositions) {
   changed.masked_fill_(mask.logical_not().unsqueeze(2), 100.0);
   EXPECT_NEAR(masked_cross_entropy(changed, targets, mask).item<double>(), expected, 1e-5);
   EXPECT_EQ(masked_cross_entropy(logits, targets, torch::zeros({2, 6}, torch::kBool)).item<double>(), 0.0);
-  expect_invalid([&] { masked_cross_entropy(logits, targets.narrow(1, 0, 5), mask); }, "targets");
+  test::expect_error<InvalidArgument>([&] { masked_cross_entropy(logits, targets.nar}, {"targets"});
 }
 
 TEST(Masking, StepUnrollRemasksTheLowestConfidencePredictions) {
@@ -107,13 +107,13 @@ TEST(Masking, StepUnrollRemasksTheLowestConfidencePredictions) {
 TEST(Masking, BadArgumentsNameThem) {
   auto gen = seeded_generator(0);
   auto tokens = random_tokens(2, 8, 1);
-  expect_invalid([&] { mask_for_training(tokens, longs({5, 1}), n_codes, gen); }, "lengths");
-  expect_invalid([&] { mask_for_training(tokens.view({16}), longs({4, 1}), n_codes, gen); }, "tokens");
-  expect_invalid([&] { mask_for_training(tokens + n_codes, longs({4, 4}), n_codes, gen); }, "tokens must hold codes");
-  expect_invalid([&] { mask_for_training(tokens, longs({4, 4}), n_codes, gen, {}, torch::tensor({0.1})); }, "tau");
+  test::expect_error<InvalidArgument>([&] { mask_for_training(tokens, longs({5,}, {"lengths"});
+  test::expect_error<InvalidArgument>([&] { mask_for_training(tokens.view({16}), longs({4,}, {"tokens"});
+  test::expect_error<InvalidArgument>([&] { mask_for_training(tokens + n_codes, longs({4,}, {"tokens must hold codes"});
+  test::expect_error<InvalidArgument>([&] { mask_for_training(tokens, longs({4, 4}), n_codes, gen, {}, to}, {"tau"});
   MaskingOptions bad;
   bad.mask_prob = 0.95;
-  expect_invalid([&] { mask_for_training(tokens, longs({4, 4}), n_codes, gen, bad); }, "mask_prob");
+  test::expect_error<InvalidArgument>([&] { mask_for_training(tokens, longs({4, 4}),}, {"mask_prob"});
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 #include "hitmm/model/cfg.h"
 #include "hitmm/model/masking.h"
 #include "hitmm/model/tmt.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/tokenizer/quantizer.h"
 #include "model_test_support.h"
 
@@ -41,8 +41,8 @@ TEST(TmtConfig, NamedConfigsValidateAndRoundTripThroughJson) {
   EXPECT_EQ(partial.latent, 128);
   EXPECT_THROW(TmtConfig::from_json(R"({"layer": 2})", "x.json"), FormatError);
   EXPECT_THROW(TmtConfig::from_json(R"({"layers": "two"})", "x.json"), FormatError);
-  expect_invalid([] { TmtConfig::from_json(R"({"heads": 5})", "x.json"); }, "heads");
-  expect_invalid([] { TmtConfig::named("huge"); }, "allowed: default, paper");
+  test::expect_error<FormatError>([] { TmtConfig::from_json(R"({"heads": 5})", "x.json"); }, {"x.json", "heads"});
+  test::expect_error<InvalidArgument>([] { TmtCo}, {"allowed: default, paper"});
   auto trt = TrtConfig::named("paper");
   EXPECT_EQ(trt.layers, 8);
   EXPECT_EQ(trt.heads, 8);
@@ -57,7 +57,7 @@ TEST(TmtConfig, NamedConfigsValidateAndRoundTripThroughJson) {
   // A config written before the field existed fills every layer, as it was trained to.
   EXPECT_EQ(TrtConfig::from_json(R"({"n_quantizers": 6})", "old.json").top_layer(), 5);
   EXPECT_EQ(TrtConfig::from_json(R"({"n_quantizers": 3, "filled_layers": 4})", "x.json").top_layer(), 2);
-  expect_invalid([] { TrtConfig::from_json(R"({"filled_layers": -1})", "x.json"); }, "filled_layers");
+  test::expect_error<FormatError>([] { TrtConfig::from_json(R"({"filled_layers": -1})", "x.json"); }, {"x.json", "filled_layers"});
 }
 
 TEST(Tmt, WeightsAreNamedAsCheckpointKeys) {
@@ -117,13 +117,13 @@ TEST(Tmt, BadArgumentsAreInvalidArgumentNamingThem) {
   Tmt tmt(tiny_config());
   auto tokens = torch::zeros({2, 4}, torch::kLong);
   auto cond = torch::zeros({2, 8});
-  expect_invalid([&] { tmt->forward(tokens, longs({2, 3}), cond); }, "lengths");
-  expect_invalid([&] { tmt->forward(tokens, longs({2, 2}), torch::zeros({2, 7})); }, "cond");
-  expect_invalid([&] { tmt->forward(tokens.view({8}), longs({2, 2}), cond); }, "tokens");
-  expect_invalid([&] { tmt->forward(torch::zeros({2, 18}, torch::kLong), longs({2, 2}), cond); }, "max_tokens");
-  expect_invalid([&] { tmt->forward(tokens + 17, longs({2, 2}), cond); }, "tokens (real positions)");
-  expect_invalid([&] { tmt->forward(tokens, longs({2, 2}), cond, torch::tensor({true})); }, "drop_cond");
-  expect_invalid([&] { tmt->forward(tokens, longs({2, 2}), cond, torch::Tensor(), torch::zeros({2})); }, "swap");
+  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens, l}, {"lengths"});
+  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens, longs({2, 2}), to}, {"cond"});
+  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens.view({8}), l}, {"tokens"});
+  test::expect_error<InvalidArgument>([&] { tmt->forward(torch::zeros({2, 18}, torch::kLong), l}, {"max_tokens"});
+  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens + 17, l}, {"tokens (real positions)"});
+  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens, longs({2, 2}), cond, tor}, {"drop_cond"});
+  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens, longs({2, 2}), cond, torch::Tensor(),}, {"swap"});
 }
 
 // Two conditions, each mapped to a fixed interleaved pattern of 2n = 8 codes. Trained with the

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <thread>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/sample/edit_blend.h"
 #include "hitmm/sample/pipeline.h"
 #include "tiny_model.h"

@@ -4,7 +4,7 @@
 
 #include "hitmm/model/crossover.h"
 #include "hitmm/model/masking.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/sample/mask_sampler.h"
 #include "hitmm/sample/residual_sampler.h"
 #include "hitmm/sample/token_sampling.h"

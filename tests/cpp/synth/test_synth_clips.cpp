@@ -7,7 +7,7 @@
 #include <set>
 
 #include "hitmm/data/synth.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/skeleton.h"
 #include "synth_test_support.h"
 

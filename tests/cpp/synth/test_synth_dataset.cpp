@@ -13,7 +13,7 @@
 #include "hitmm/data/data_stats.h"
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/data/synth.h"
-#include "hitmm/motion/atomic_file.h"
+#include "hitmm/core/atomic_file.h"
 
 namespace hitmm {
 namespace {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/text/builtin_text_encoder.h"
 #include "hitmm/text/text_config.h"
 #include "hitmm/text/text_transformer.h"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/text/torchscript_text_encoder.h"
 #include "hitmm/text/vocabulary.h"
 #include "text_test_support.h"

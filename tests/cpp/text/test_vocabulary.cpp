@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/text/token_batch.h"
 #include "hitmm/text/vocabulary.h"
 #include "text_test_support.h"

@@ -3,7 +3,7 @@
 
 #include <set>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/tokenizer/residual_vq.h"
 
 namespace hitmm {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/tokenizer/rvq_vae.h"
 #include "tokenizer_test_support.h"
 

@@ -6,7 +6,7 @@
 
 #include <cstdio>
 
-#include "hitmm/motion/runtime.h"
+#include "hitmm/core/runtime.h"
 #include "hitmm/tokenizer/rvq_vae.h"
 #include "tokenizer_test_support.h"
 

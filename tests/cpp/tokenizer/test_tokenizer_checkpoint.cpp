@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "hitmm/motion/atomic_file.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/atomic_file.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/tokenizer/tokenizer_checkpoint.h"
 #include "tokenizer_test_support.h"
 #include "../test_errors.h"

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/tokenizer/tokenizer_config.h"
 #include "../test_errors.h"
 

@@ -12,8 +12,8 @@
 #include <torch/torch.h>
 
 #include "hitmm/model/stage_files.h"
-#include "hitmm/motion/atomic_file.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/atomic_file.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/text/builtin_text_encoder.h"
 #include "hitmm/tokenizer/quantizer.h"
 #include "hitmm/tokenizer/tokenizer_checkpoint.h"

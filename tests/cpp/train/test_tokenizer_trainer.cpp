@@ -6,8 +6,8 @@
 #include <torch/torch.h>
 
 #include "hitmm/data/interhuman_files.h"
-#include "hitmm/motion/atomic_file.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/atomic_file.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/interaction.h"
 #include "hitmm/tokenizer/tokenizer_checkpoint.h"
 #include "hitmm/train/lr_schedule.h"

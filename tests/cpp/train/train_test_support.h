@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "hitmm/data/interhuman_files.h"
-#include "hitmm/motion/atomic_file.h"
+#include "hitmm/core/atomic_file.h"
 #include "hitmm/motion/interaction.h"
 #include "hitmm/sample/random_model.h"
 #include "hitmm/tokenizer/tokenizer_config.h"

@@ -22,10 +22,11 @@
 #include <vector>
 
 #include "hitmm/motion/interaction.h"
-#include "hitmm/sample/mask_sampler.h"
-#include "hitmm/sample/model_dir.h"
+#include "hitmm/sample/sampling_options.h"
 
 namespace hitmm {
+
+struct GeneratorModel;  // a loaded model folder (sample/model_dir.h)
 
 constexpr int64_t edit_crossfade_frames = 8;
 constexpr int64_t max_variations = 64;
@@ -63,7 +64,7 @@ struct GenerateResult {
 
 class Pipeline {
  public:
-  // dir empty: default_model_dir().
+  // dir empty: the bundled model, or $HITMM_MODEL_DIR (default_model_dir() in sample/model_dir.h).
   static Pipeline load(const std::string& dir = "");
   explicit Pipeline(std::shared_ptr<const GeneratorModel> model);
 

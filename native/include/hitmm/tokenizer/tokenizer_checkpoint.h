@@ -13,7 +13,7 @@
 #pragma once
 #include <string>
 
-#include "hitmm/motion/checked_file.h"
+#include "hitmm/core/checked_file.h"
 #include "hitmm/motion/normalizer.h"
 #include "hitmm/tokenizer/rvq_vae.h"
 #include "hitmm/tokenizer/tokenizer_config.h"

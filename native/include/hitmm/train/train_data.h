@@ -1,17 +1,15 @@
-// Helpers every trainer shares: merged data folders, the optimizer's learning rate.
+// The training data every trainer reads: the same split of several folders, merged.
 #pragma once
 #include <string>
 #include <vector>
-
-#include <torch/optim/adamw.h>
 
 #include "hitmm/data/interhuman_dataset.h"
 
 namespace hitmm {
 
-// The `split` of every folder, merged in order; bad clips are skipped (and listed in problems()).
-InterHumanDataset load_training_data(const std::vector<std::string>& roots, const std::string& split);
-
-void set_learning_rate(torch::optim::AdamW& optimizer, double lr);
+// The `split` of every folder, merged in order; with skip_bad, bad clips are skipped (and listed
+// in problems()), otherwise the first is an error naming it.
+InterHumanDataset load_training_data(const std::vector<std::string>& roots, const std::string& split,
+                                     bool skip_bad = true);
 
 }  // namespace hitmm

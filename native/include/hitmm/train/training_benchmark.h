@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "hitmm/motion/runtime.h"  // machine_description_json
+#include "hitmm/core/runtime.h"  // machine_description_json
 
 namespace hitmm {
 

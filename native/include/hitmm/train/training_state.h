@@ -2,7 +2,7 @@
 //   model weights and buffers, optimizer state, step, the generator's state, the stage's config,
 //   the normaliser, the training wall time so far and caller metadata (data seed, data folders,
 //   schedule).
-// The same file layout as the stage checkpoints (hitmm/motion/checked_file.h): a JSON header with
+// The same file layout as the stage checkpoints (hitmm/core/checked_file.h): a JSON header with
 // kind, format version and a checksum, then a torch archive; a corrupted, truncated or mismatched
 // file is refused with a FormatError naming the file.
 #pragma once

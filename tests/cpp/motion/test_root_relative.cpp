@@ -1,10 +1,10 @@
 // The root-relative feature form: exact round trip, translation invariance, shapes.
 #include <gtest/gtest.h>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/motion/root_relative.h"
-#include "test_support.h"
+#include "../test_support.h"
 
 namespace hitmm {
 namespace {

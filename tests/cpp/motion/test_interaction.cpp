@@ -5,11 +5,11 @@
 
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/motion/bvh.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/interaction.h"
 #include "hitmm/motion/interaction_io.h"
 #include "hitmm/motion/npy.h"
-#include "test_support.h"
+#include "../test_support.h"
 
 namespace hitmm {
 namespace {

@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <random>
 
-#include "hitmm/motion/atomic_file.h"
+#include "hitmm/core/atomic_file.h"
 #include "hitmm/motion/bvh.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/skeleton.h"
-#include "test_errors.h"
+#include "../test_errors.h"
 
 namespace {
 

@@ -1,12 +1,12 @@
-#include "hitmm/motion/checked_file.h"
+#include "hitmm/core/checked_file.h"
 
 #include <cstdint>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
 
-#include "hitmm/motion/atomic_file.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/atomic_file.h"
+#include "hitmm/core/errors.h"
 
 namespace hitmm {
 

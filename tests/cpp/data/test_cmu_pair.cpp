@@ -4,9 +4,9 @@
 
 #include "hitmm/data/cmu_pair.h"
 #include "hitmm/motion/bvh.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/skeleton.h"
-#include "test_support.h"
+#include "../test_support.h"
 
 namespace hitmm {
 namespace {

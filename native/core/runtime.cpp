@@ -1,4 +1,4 @@
-#include "hitmm/motion/runtime.h"
+#include "hitmm/core/runtime.h"
 
 #include <fstream>
 #include <thread>
@@ -13,7 +13,7 @@
 
 #include <ATen/Parallel.h>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 
 namespace hitmm {
 

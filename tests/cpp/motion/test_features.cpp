@@ -2,13 +2,13 @@
 
 #include <ATen/ATen.h>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/motion/kinematics.h"
 #include "hitmm/motion/normalizer.h"
 #include "hitmm/motion/rotations.h"
 #include "hitmm/motion/skeleton.h"
-#include "test_support.h"
+#include "../test_support.h"
 
 namespace hitmm {
 namespace {

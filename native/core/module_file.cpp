@@ -1,4 +1,4 @@
-#include "hitmm/motion/module_file.h"
+#include "hitmm/core/module_file.h"
 
 #include <c10/util/Exception.h>
 #include <torch/serialize/input-archive.h>
@@ -7,8 +7,8 @@
 #include <sstream>
 #include <vector>
 
-#include "hitmm/motion/checked_file.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/checked_file.h"
+#include "hitmm/core/errors.h"
 
 namespace hitmm {
 

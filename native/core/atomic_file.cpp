@@ -1,4 +1,4 @@
-#include "hitmm/motion/atomic_file.h"
+#include "hitmm/core/atomic_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -8,7 +8,7 @@
 #include <cerrno>
 #include <system_error>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 
 namespace hitmm {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/rotations.h"
 
 namespace {

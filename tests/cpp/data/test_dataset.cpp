@@ -9,11 +9,11 @@
 #include "hitmm/data/batches.h"
 #include "hitmm/data/interhuman_dataset.h"
 #include "hitmm/data/interhuman_files.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/motion/interaction.h"
 #include "hitmm/motion/npy.h"
-#include "test_support.h"
+#include "../test_support.h"
 
 namespace hitmm {
 namespace {

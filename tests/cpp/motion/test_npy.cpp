@@ -9,10 +9,10 @@
 #include <numeric>
 #include <random>
 
-#include "hitmm/motion/atomic_file.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/atomic_file.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/npy.h"
-#include "test_errors.h"
+#include "../test_errors.h"
 
 namespace {
 
