@@ -69,6 +69,7 @@ add_library(hitmm_sample STATIC
   sample/mask_sampler.cpp
   sample/residual_sampler.cpp
   sample/edit_blend.cpp
+  sample/edit_roles.cpp
   sample/model_dir.cpp
   sample/pipeline.cpp
   sample/random_model.cpp

@@ -98,6 +98,9 @@ void add_generator_stage(CLI::App& train, GeneratorStage stage, const std::strin
   if (stage == GeneratorStage::tmt) {
     cmd->add_flag("--step-unroll", o->step_unroll, "also train on remasked first-pass predictions (2x the cost)");
     cmd->add_flag("--freeze-text", o->freeze_text, "with --init: keep its text encoder, so its other stages stay valid");
+    cmd->add_option("--region-masks", o->region_masks,
+                    "share of samples masked only inside a time region, as edits are (0 to 1)")
+        ->capture_default_str();
   }
   cmd->add_option("--note", o->recipe_note, "free text kept in the model's recipe");
   cmd->add_flag("--resume", o->resume, "continue from <model>/<stage>.state when it exists");

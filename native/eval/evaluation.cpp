@@ -129,9 +129,10 @@ std::array<Decoded, n_fixed_rows> reconstruct(const GeneratorModel& m, const at:
   auto features = torch::stack({pair.person1, pair.person2});  // [2, T-1, 262] person 1's frame
   RvqVae tokenizer = m.tokenizer;
   const auto t = tokenize_motion(tokenizer, m.normalizer, features);  // tokens [2, n, Q]
-  // Normalised root-relative features [2, 4n, 262] placed at starts [2, 2] -> graded motion.
+  // Normalised features in the tokenizer's form [2, 4n, 262] (placed at starts [2, 2] when
+  // root-relative) -> graded motion.
   const auto graded = [&](const at::Tensor& local, const at::Tensor& starts) {
-    auto back = from_root_relative(m.normalizer.denormalize(local), starts.to(torch::kFloat))
+    auto back = from_space(m.normalizer.denormalize(local), tokenizer->config().feature_space(), starts.to(torch::kFloat))
                     .narrow(1, 0, features.size(1));
     const auto a = decode_features(back[0]), b = decode_features(back[1]);
     auto decoded_joints = torch::stack({a.positions, b.positions});     // [2, T, 22, 3]

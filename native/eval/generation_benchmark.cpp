@@ -11,6 +11,7 @@
 
 #include "hitmm/core/errors.h"
 #include "hitmm/core/runtime.h"
+#include "hitmm/sample/model_dir.h"
 #include "hitmm/sample/pipeline.h"
 #include "hitmm/sample/random_model.h"
 

@@ -3,6 +3,7 @@
 #include <ATen/ATen.h>
 
 #include <cmath>
+#include <utility>
 
 #include "hitmm/model/crossover.h"
 #include "hitmm/core/errors.h"
@@ -26,6 +27,32 @@ at::Tensor lowest(const at::Tensor& scores, const at::Tensor& counts) {
   return ranks.lt(counts.unsqueeze(1));
 }
 
+// Region masks, as temporal editing sees them: for each sample drawn with probability
+// options.region_prob, a contiguous stretch of its timeline (a uniform fraction in [0.1, 0.7] of
+// its n_b tokens, at a uniform start) of both persons (half the time) or of one of them; the
+// rest of the sample is context. real [B, 2n] bool, lengths [B] -> region [B, 2n] bool and
+// whether each sample uses one [B] bool. Draws nothing when region_prob is 0.
+std::pair<at::Tensor, at::Tensor> region_masks(const at::Tensor& real, const at::Tensor& lengths,
+                                               const at::Generator& generator, double region_prob) {
+  const int64_t batch = real.size(0), length = real.size(1);
+  auto f64 = at::TensorOptions().dtype(at::kDouble);
+  if (region_prob <= 0.0) return {at::zeros({batch, length}, at::kBool), at::zeros({batch}, at::kBool)};
+  auto draws = at::rand({batch, 4}, generator, f64);  // [B, 4]: use, size, start, persons
+  auto use = draws.select(1, 0).lt(region_prob);
+  auto n = lengths.to(at::kDouble);
+  auto size = at::maximum((0.1 + 0.6 * draws.select(1, 1)) * n, at::ones_like(n)).round();  // [B] tokens
+  auto start = (draws.select(1, 2) * (n - size + 1)).floor().clamp_min(0);                 // [B]
+  auto who = draws.select(1, 3);  // < 0.5 both, < 0.75 person 1 only, else person 2 only
+  auto position = at::arange(length, f64);                                                    // [2n]
+  auto t = (position / 2).floor().unsqueeze(0);                                                // [1, 2n] time step
+  auto person = at::fmod(position, 2.0).unsqueeze(0);                                          // [1, 2n] 0 or 1
+  auto in_time = t.ge(start.unsqueeze(1)).logical_and(t.lt((start + size).unsqueeze(1)));
+  auto both = who.lt(0.5).unsqueeze(1), first = who.lt(0.75).unsqueeze(1);
+  auto in_person = both.logical_or(first.logical_and(person.eq(0))).logical_or(first.logical_not().logical_and(person.eq(1)));
+  auto region = in_time.logical_and(in_person).logical_and(real).logical_and(use.unsqueeze(1));
+  return {region, use};
+}
+
 at::Tensor code(Replacement r) { return at::scalar_tensor(static_cast<int64_t>(r), at::kLong); }
 
 }  // namespace
@@ -40,6 +67,9 @@ at::Tensor mask_counts(const at::Tensor& tau, const at::Tensor& lengths) {
 }
 
 void MaskingOptions::validate() const {
+  if (!(region_prob >= 0.0 && region_prob <= 1.0)) {
+    throw InvalidArgument("masking options: region_prob = " + std::to_string(region_prob) + " is outside [0, 1]");
+  }
   bool ok = mask_prob >= 0.0 && random_prob >= 0.0 && mask_prob + random_prob <= 1.0;
   if (!ok) {
     throw InvalidArgument("masking options: mask_prob = " + std::to_string(mask_prob) + " and random_prob = " +
@@ -73,9 +103,15 @@ MaskedInput mask_for_training(const at::Tensor& tokens, const at::Tensor& length
     times = at::rand({batch}, generator, at::TensorOptions().dtype(at::kDouble));  // [B] ~ U(0, 1)
   }
   auto counts = mask_counts(times, lengths);  // [B]
+  auto [region, in_region] = region_masks(real, lengths, generator, options.region_prob);  // [B, 2n], [B]
+  // A region sample selects its share gamma(tau) of the region's positions, never the context.
+  auto region_real = region.sum(1).to(at::kDouble);
+  auto region_counts = at::minimum((cosine_schedule(times) * region_real).round().clamp_min(1.0), region_real).to(at::kLong);
+  counts = at::where(in_region, region_counts, counts);
 
   auto f64 = at::TensorOptions().dtype(at::kDouble);
-  auto scores = at::rand({batch, length}, generator, f64).masked_fill(real.logical_not(), 2.0);  // pads last
+  auto outside = at::where(in_region.unsqueeze(1), region.logical_not(), real.logical_not());
+  auto scores = at::rand({batch, length}, generator, f64).masked_fill(outside, 2.0);  // pads and context last
   auto selected = lowest(scores, counts);                                                          // [B, 2n]
   auto u = at::rand({batch, length}, generator, f64);
   auto to_mask = selected.logical_and(u.lt(options.mask_prob));

@@ -40,6 +40,13 @@ at::Tensor shift_xz(const at::Tensor& features, const at::Tensor& offset) {
   return out;
 }
 
+// Writes xz [..., T, 2] into the pelvis X/Z position channels of features [..., T, 262] (in place;
+// the tensor must be contiguous).
+void set_pelvis_xz(at::Tensor& features, const at::Tensor& xz) {
+  features.select(-1, feature_block::positions + 3 * pelvis).copy_(xz.select(-1, 0));
+  features.select(-1, feature_block::positions + 3 * pelvis + 2).copy_(xz.select(-1, 1));
+}
+
 }  // namespace
 
 at::Tensor to_root_relative(const at::Tensor& features) {
@@ -67,8 +74,66 @@ at::Tensor from_root_relative(const at::Tensor& local, const at::Tensor& start) 
   return shift_xz(local.contiguous(), trajectory);
 }
 
+FeatureSpace parse_feature_space(const std::string& name) {
+  if (name == "absolute") return FeatureSpace::absolute;
+  if (name == "root_relative") return FeatureSpace::root_relative;
+  if (name == "anchored") return FeatureSpace::anchored;
+  throw InvalidArgument("feature space \"" + name + "\": allowed are absolute, root_relative, anchored");
+}
+
+std::string feature_space_name(FeatureSpace space) {
+  switch (space) {
+    case FeatureSpace::absolute: return "absolute";
+    case FeatureSpace::root_relative: return "root_relative";
+    case FeatureSpace::anchored: return "anchored";
+  }
+  return "?";
+}
+
+at::Tensor anchor_path(const at::Tensor& anchored) {
+  check_features(anchored, "anchored features");
+  return joint_xz(anchored).select(-2, pelvis);  // [..., T, 2]
+}
+
+at::Tensor to_anchored(const at::Tensor& features) {
+  check_features(features, "features");
+  auto root = joint_xz(features).select(-2, pelvis);  // [..., T, 2]
+  auto out = shift_xz(features.contiguous(), -root);  // every joint relative, pelvis X/Z = 0
+  set_pelvis_xz(out, root);
+  return out;
+}
+
+at::Tensor from_anchored(const at::Tensor& anchored) {
+  auto root = anchor_path(anchored);                   // [..., T, 2]
+  auto pose = anchored.contiguous().clone();
+  set_pelvis_xz(pose, at::zeros_like(root));
+  return shift_xz(pose, root);
+}
+
 at::Tensor to_space(const at::Tensor& features, FeatureSpace space) {
-  return space == FeatureSpace::root_relative ? to_root_relative(features) : features;
+  switch (space) {
+    case FeatureSpace::root_relative: return to_root_relative(features);
+    case FeatureSpace::anchored: return to_anchored(features);
+    case FeatureSpace::absolute: break;
+  }
+  return features;
+}
+
+at::Tensor from_space(const at::Tensor& features, FeatureSpace space, const at::Tensor& start) {
+  switch (space) {
+    case FeatureSpace::root_relative: return from_root_relative(features, start);
+    case FeatureSpace::anchored: return from_anchored(features);
+    case FeatureSpace::absolute: break;
+  }
+  return features;
+}
+
+at::Tensor pose_of(const at::Tensor& features, FeatureSpace space) {
+  if (space == FeatureSpace::absolute) throw InvalidArgument("pose_of: absolute features hold no pose form");
+  if (space == FeatureSpace::root_relative) return features;
+  auto pose = features.clone();
+  set_pelvis_xz(pose, at::zeros_like(anchor_path(features)));
+  return pose;
 }
 
 }  // namespace hitmm

@@ -42,7 +42,7 @@ at::Tensor remask_counts(const at::Tensor& editable, int64_t i, int64_t I) {
 at::Tensor sample_base_layer(Tmt& tmt, const at::Tensor& cond, const at::Tensor& lengths,
                              const at::Tensor& known, const at::Tensor& editable_in,
                              const SamplingOptions& options, const at::Generator& generator,
-                             const IterationCallback& on_iteration) {
+                             const IterationCallback& on_iteration, const at::Tensor& swap) {
   options.validate();
   const int64_t n_codes = tmt->config().n_codes;
   expect_shape(known, {-1, -1}, "known");
@@ -64,7 +64,7 @@ at::Tensor sample_base_layer(Tmt& tmt, const at::Tensor& cond, const at::Tensor&
     auto rank = score.argsort(/*stable=*/true, 1).argsort(/*stable=*/true, 1);  // [B, L] 0 = least sure
     auto masked = rank < n_mask.unsqueeze(1);                          // [B, L]
     auto input = at::where(masked, at::full_like(tokens, mask_token(n_codes)), tokens);
-    auto logits = tmt->guided_logits(input, lengths, cond, options.cfg_tmt);  // [B, L, K]
+    auto logits = tmt->guided_logits(input, lengths, cond, options.cfg_tmt, swap);  // [B, L, K]
     auto drawn = sample_codes(logits, options.temperature, options.top_k, generator);
     tokens = at::where(masked, drawn.codes, tokens);
     auto decided = editable & ~masked;

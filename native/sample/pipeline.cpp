@@ -12,6 +12,7 @@
 #include "hitmm/motion/root_relative.h"
 #include "hitmm/motion/skeleton.h"
 #include "hitmm/sample/edit_blend.h"
+#include "hitmm/sample/edit_roles.h"
 #include "hitmm/sample/mask_sampler.h"
 #include "hitmm/sample/model_dir.h"
 #include "hitmm/sample/residual_sampler.h"
@@ -57,7 +58,7 @@ void check_sampling(const SamplingOptions& s, int64_t n_codes) {
   }
 }
 
-// Interleaved tokens [B, 2n, Q] -> normalised root-relative features [B, 2, 4n, 262].
+// Interleaved tokens [B, 2n, Q] -> normalised features [B, 2, 4n, 262] in the tokenizer's form.
 at::Tensor decode_pairs(RvqVae tokenizer, const at::Tensor& tokens, const at::Tensor& lengths) {
   const int64_t B = tokens.size(0), n = tokens.size(1) / 2, Q = tokens.size(2);
   auto [a, b] = crossover_split(tokens, lengths, -1);        // [B, n, Q] each
@@ -73,6 +74,19 @@ at::Tensor decode_pairs(RvqVae tokenizer, const at::Tensor& tokens, const at::Te
 std::pair<at::Tensor, at::Tensor> motion_of(const at::Tensor& features) {
   const auto a = decode_features(features[0]), b = decode_features(features[1]);
   return {at::stack({a.positions, b.positions}), at::stack({a.rotations, b.rotations})};
+}
+
+// Decoded normalised features [V, 2, 4n, 262] in the tokenizer's form -> absolute features in
+// person 1's canonical frame. Root-relative tokenizers: person 1 starts at the origin and person 2
+// where the placement estimator puts it from the text and both first frames; anchored tokenizers
+// carry both paths in the tokens.
+at::Tensor place_pairs(const GeneratorModel& m, const at::Tensor& cond, const at::Tensor& local) {
+  const FeatureSpace space = m.tokenizer->config().feature_space();
+  if (space == FeatureSpace::anchored) return from_anchored(m.normalizer.denormalize(local));
+  PlacementEstimator placement = m.placement;
+  auto offset = placement->forward(cond, local.select(2, 0));    // [V, 2]
+  auto starts = at::stack({at::zeros_like(offset), offset}, 1);  // [V, 2, 2]
+  return from_root_relative(m.normalizer.denormalize(local), starts);
 }
 
 at::Tensor encode_text(const GeneratorModel& m, const std::string& text, int64_t copies,
@@ -103,6 +117,8 @@ Pipeline Pipeline::load(const std::string& dir) {
 Pipeline::Pipeline(std::shared_ptr<const GeneratorModel> model) : model_(std::move(model)) {
   if (!model_) throw InvalidArgument("Pipeline: no model");
 }
+
+double Pipeline::fps() const { return model_->fps; }
 
 int64_t Pipeline::min_frames() const {
   return model_->tokenizer->downsampling() * model_->length->config().min_tokens + 1;
@@ -159,10 +175,7 @@ GenerateResult Pipeline::generate(const GenerateOptions& o, const ProgressCallba
   auto tokens = sample_residual_layers(trt, cond, lengths, base, {}, editable, o.sampling, generator);
   report(0.95, "decode");
   auto local = decode_pairs(m.tokenizer, tokens, lengths);             // [V, 2, 4n, 262] normalised
-  PlacementEstimator placement = m.placement;
-  auto offset = placement->forward(cond, local.select(2, 0));          // [V, 2]
-  auto starts = at::stack({at::zeros_like(offset), offset}, 1);        // [V, 2, 2]
-  auto absolute = from_root_relative(m.normalizer.denormalize(local), starts);  // [V, 2, 4n, 262]
+  auto absolute = place_pairs(m, cond, local);                         // [V, 2, 4n, 262] shared frame
   report(0.97, "joints");
   for (int64_t v = 0; v < V; ++v) {
     const int64_t F = frames > 0 ? frames - 1 : ds * lengths[v].item<int64_t>();
@@ -194,7 +207,9 @@ GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
   auto generator = seeded_generator(o.seed);
   GenerateResult result;
   report(0.0, "text");
-  auto cond = encode_text(m, o.text, 1, result.warnings);  // [1, Dt]
+  const EditRoles roles = edit_roles(o.text, o.persons);
+  auto cond = encode_text(m, roles.text, 1, result.warnings);  // [1, Dt]
+  const auto swap = at::full({1}, roles.swap, at::kBool);    // person 2 active: identity_pe.h
 
   RvqVae tokenizer = m.tokenizer;
   const int64_t ds = tokenizer->downsampling();
@@ -212,13 +227,14 @@ GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
   }
   Tmt tmt = m.tmt;
   auto base = sample_base_layer(tmt, cond, lengths, merged.select(2, 0), editable, o.sampling, generator,
-                                tmt_progress(report));
+                                tmt_progress(report), swap);
   report(0.8, "trt");
   Trt trt = m.trt;
-  auto tokens = sample_residual_layers(trt, cond, lengths, base, merged, editable, o.sampling, generator);
+  auto tokens = sample_residual_layers(trt, cond, lengths, base, merged, editable, o.sampling, generator, swap);
   report(0.95, "decode");
   auto local = decode_pairs(tokenizer, tokens, lengths);                                    // [1, 2, 4n, 262]
-  auto absolute = from_root_relative(m.normalizer.denormalize(local), coded.starts.unsqueeze(0));
+  auto absolute = from_space(m.normalizer.denormalize(local), tokenizer->config().feature_space(),
+                             coded.starts.unsqueeze(0));
   report(0.97, "joints");
   auto [canonical, rotations] = motion_of(absolute[0].narrow(1, 0, T - 1));
   auto decoded = from_canonical(canonical, pair.frame);                                    // [2, T, 22, 3]

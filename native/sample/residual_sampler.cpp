@@ -11,7 +11,7 @@ namespace hitmm {
 at::Tensor sample_residual_layers(Trt& trt, const at::Tensor& cond, const at::Tensor& lengths,
                                   const at::Tensor& base, const at::Tensor& known,
                                   const at::Tensor& editable_in, const SamplingOptions& options,
-                                  const at::Generator& generator) {
+                                  const at::Generator& generator, const at::Tensor& swap) {
   options.validate();
   const int64_t Q = trt->config().n_quantizers;
   expect_shape(base, {-1, -1}, "base");
@@ -27,7 +27,7 @@ at::Tensor sample_residual_layers(Trt& trt, const at::Tensor& cond, const at::Te
     at::Tensor drawn = at::full({B, L}, -1, at::kLong);  // layers above `top` stay absent
     if (q <= top) {
       auto layer = at::full({B}, q, at::kLong);
-      auto logits = trt->guided_logits(tokens, layer, lengths, cond, options.cfg_trt);  // [B, L, K]
+      auto logits = trt->guided_logits(tokens, layer, lengths, cond, options.cfg_trt, swap);  // [B, L, K]
       drawn = sample_codes(logits, options.temperature, options.top_k, generator).codes;
     }
     auto chosen = known.defined() ? at::where(editable, drawn, known.select(2, q)) : drawn;

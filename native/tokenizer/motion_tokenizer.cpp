@@ -14,15 +14,16 @@ TokenizedMotion tokenize_motion(RvqVae& model, const Normalizer& normalizer,
   auto absolute = features.to(torch::kFloat);
   TokenizedMotion out;
   out.starts = root_start(absolute);                                               // [B, 2]
-  out.tokens = model->encode(normalizer.normalize(to_root_relative(absolute)), lengths);  // [B, n, Q]
+  const FeatureSpace space = model->config().feature_space();
+  out.tokens = model->encode(normalizer.normalize(to_space(absolute, space)), lengths);  // [B, n, Q]
   return out;
 }
 
 torch::Tensor detokenize_motion(RvqVae& model, const Normalizer& normalizer,
                                 const torch::Tensor& tokens, const torch::Tensor& starts) {
   torch::NoGradGuard no_grad;
-  auto local = normalizer.denormalize(model->decode(tokens));  // [B, 4n, 262]
-  return from_root_relative(local, starts.to(torch::kFloat));  // [B, 4n, 262]
+  auto local = normalizer.denormalize(model->decode(tokens));  // [B, 4n, 262] in the tokenizer's form
+  return from_space(local, model->config().feature_space(), starts.to(torch::kFloat));  // [B, 4n, 262]
 }
 
 }  // namespace hitmm

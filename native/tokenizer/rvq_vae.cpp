@@ -104,7 +104,7 @@ RvqVaeOutput RvqVaeImpl::forward(const torch::Tensor& features_in, const torch::
   out.n_active_layers = rvq.n_active_layers;
   auto frame_mask = torch::arange(T, long_options).unsqueeze(0) < lengths.unsqueeze(1);  // [B, T]
   out.losses = tokenizer_losses(out.reconstruction, features, rvq.commitment, mean, std,
-                                config_.loss, frame_mask, total);
+                                config_.loss, frame_mask, total, config_.feature_space());
   return out;
 }
 

@@ -41,6 +41,9 @@ void LossConfig::validate() const {
 
 void TokenizerConfig::validate() const {
   if (name.empty()) throw InvalidArgument(std::string(what) + ": name must not be empty");
+  if (space != "root_relative" && space != "anchored") {
+    throw InvalidArgument(std::string(what) + ": space = \"" + space + "\" is not allowed: use \"root_relative\" or \"anchored\"");
+  }
   conv.validate();
   quantizer.validate();
   loss.validate();
@@ -49,6 +52,7 @@ void TokenizerConfig::validate() const {
 std::string TokenizerConfig::to_json() const {
   Json j;
   j["name"] = name;
+  j["space"] = space;
   j["conv"] = {{"width", conv.width},
                {"down_t", conv.down_t},
                {"depth", conv.depth},
@@ -74,6 +78,7 @@ TokenizerConfig TokenizerConfig::from_json(const std::string& text,
                                            const std::string& source_name) {
   return read_config<TokenizerConfig>(text, source_name, what, [](FieldReader& root, TokenizerConfig& c) {
     root.text("name", c.name);
+    root.text("space", c.space);
     root.object("conv", [&](FieldReader& r) {
       r.integer("width", c.conv.width);
       r.integer("down_t", c.conv.down_t);

@@ -52,7 +52,8 @@ std::vector<std::pair<std::string, double>> TokenizerLosses::values() const {
 TokenizerLosses tokenizer_losses(const at::Tensor& prediction, const at::Tensor& target,
                                  const at::Tensor& commitment, const at::Tensor& mean,
                                  const at::Tensor& std, const LossConfig& weights,
-                                 const at::Tensor& frame_mask, const WeightTotal& total) {
+                                 const at::Tensor& frame_mask, const WeightTotal& total,
+                                 FeatureSpace space) {
   expect_shape(prediction, {-1, -1, n_feature_dims}, "prediction");
   expect_shape(target, {prediction.size(0), prediction.size(1), n_feature_dims}, "target");
   expect_shape(mean, {n_feature_dims}, "mean");
@@ -72,9 +73,10 @@ TokenizerLosses tokenizer_losses(const at::Tensor& prediction, const at::Tensor&
   out.reconstruction = masked_mean(rec, m.expand_as(rec), total);
   out.commitment = commitment.reshape({});
 
-  auto pred_pos = positions_of(prediction * std_f + mean_f);  // [B, T, 22, 3]
+  auto pred_metric = prediction * std_f + mean_f;
   auto gt_metric = target * std_f + mean_f;
-  auto gt_pos = positions_of(gt_metric);
+  auto pred_pos = positions_of(pose_of(pred_metric, space));  // [B, T, 22, 3], pelvis X/Z at 0
+  auto gt_pos = positions_of(pose_of(gt_metric, space));
   auto vel_std = std_f.narrow(0, feature_block::velocities, n_position_dims)
                      .reshape({n_joints, 3});  // [22, 3]
   if (T >= 2) {
@@ -107,8 +109,11 @@ TokenizerLosses tokenizer_losses(const at::Tensor& prediction, const at::Tensor&
     auto v = metric.narrow(-1, feature_block::velocities + 3 * pelvis, 3);
     return at::stack({v.select(-1, 0), v.select(-1, 2)}, -1) * m;
   };
-  auto traj_err = (at::cumsum(root_steps(prediction * std_f + mean_f), 1) -
-                   at::cumsum(root_steps(gt_metric), 1))
+  // Root-relative: the path integrated from the pelvis velocities; anchored: the path the pelvis
+  // channels hold.
+  auto traj_err = (space == FeatureSpace::anchored
+                       ? (anchor_path(pred_metric) - anchor_path(gt_metric)) * m
+                       : at::cumsum(root_steps(pred_metric), 1) - at::cumsum(root_steps(gt_metric), 1))
                       .abs() /
                   pos_scale;  // [B, T, 2]
   out.trajectory = masked_mean(traj_err, m.expand_as(traj_err), total);

@@ -158,10 +158,12 @@ Stage tmt_stage(const GeneratorTrainOptions& o, const TokenDataset& data, int64_
   s.config_json = Json{{"tmt", Json::parse(config.to_json())}, {"text", Json::parse(text->config().to_json())}}.dump();
   s.reseed_dropout = [tmt](uint64_t seed) mutable { tmt->set_dropout_seed(seed); };
   const bool unroll = o.step_unroll;
-  s.loss = [text, frozen, tmt, config, unroll](const MotionTokenBatch& b, at::Generator& gen,
-                                               const Rows& rows) mutable {
+  MaskingOptions masking;
+  masking.region_prob = o.region_masks;
+  s.loss = [text, frozen, tmt, config, unroll, masking](const MotionTokenBatch& b, at::Generator& gen,
+                                                        const Rows& rows) mutable {
     auto all_base = b.tokens.select(2, 0);  // [B, 2n]
-    auto all_masked = mask_for_training(all_base, b.lengths, config.n_codes, gen);  // drawn for the whole batch
+    auto all_masked = mask_for_training(all_base, b.lengths, config.n_codes, gen, masking);  // drawn for the whole batch
     auto drop = rows(sample_cond_drop(all_base.size(0), config.cond_drop_prob, gen));
     auto masked = rows(all_masked);
     auto base = rows(all_base), lengths = rows(b.lengths), swap = rows(b.swap);  // [B_r, ...]
@@ -283,6 +285,7 @@ Json run_identity(const GeneratorTrainOptions& o) {
           {"crop_tokens", o.crop_tokens}, {"step_unroll", o.step_unroll}};
   if (!o.init_from.empty()) id["init_from"] = o.init_from;
   if (o.freeze_text) id["freeze_text"] = true;
+  if (o.region_masks > 0) id["region_masks"] = o.region_masks;
   return id;
 }
 
@@ -344,6 +347,8 @@ void GeneratorTrainOptions::validate() const {
   if (checkpoint_every < 1) throw InvalidArgument("--checkpoint-every must be >= 1");
   if (max_frames < 9 || max_frames > 2001) throw InvalidArgument("--max-frames must be in [9, 2001]");
   if (crop_tokens < 0) throw InvalidArgument("--crop-tokens must be >= 0 (0 = whole clips)");
+  if (!(region_masks >= 0 && region_masks <= 1)) throw InvalidArgument("--region-masks must be in [0, 1]");
+  if (region_masks > 0 && stage != GeneratorStage::tmt) throw InvalidArgument("--region-masks: only for tmt");
   if (freeze_text && (stage != GeneratorStage::tmt || init_from.empty())) {
     throw InvalidArgument("--freeze-text: only for tmt, with --init (the text encoder to keep)");
   }

@@ -100,7 +100,7 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
     step = info.step;
     seconds_before = info.seconds;
   } else {
-    normalizer = train.fit_normalizer(FeatureSpace::root_relative);
+    normalizer = train.fit_normalizer(config.feature_space());
   }
   const auto mean = normalizer.mean(), std = normalizer.std();
 
@@ -108,7 +108,7 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
   batches.batch_size = options.batch_size;
   batches.window = options.window;
   batches.seed = options.seed;
-  batches.space = FeatureSpace::root_relative;
+  batches.space = config.feature_space();
   batches.rows_begin = shard.begin;
   batches.rows_end = shard.end;
   Prefetcher<WindowBatch> fetch(

@@ -17,7 +17,7 @@ TEST(Cfg, CombineIsUncondPlusScaleTimesDifference) {
   EXPECT_TRUE(torch::allclose(out, expected));
   EXPECT_TRUE(torch::allclose(cfg_combine(torch::cat({cond, uncond}), 1.0), cond));
   EXPECT_TRUE(torch::allclose(cfg_combine(torch::cat({cond, uncond}), 0.0), uncond));
-  test::expect_error<InvalidArgument>([&] { cfg_combine(torch::}, {"even first dimension"});
+  test::expect_error<InvalidArgument>([&] { cfg_combine(torch::zeros({3, 2}), 2.0); }, {"even first dimension"});
 }
 
 TEST(Cfg, DoubledBatchAndDropMask) {

@@ -44,11 +44,11 @@ TEST(Crossover, SwapPlacesTheSecondPersonFirst) {
 
 TEST(Crossover, BadArgumentsAreInvalidArgumentNamingThem) {
   auto a = torch::zeros({2, 3}, torch::kLong);
-  test::expect_error<InvalidArgument>([&] { crossover_merge(a, torch::zeros({2, 4}, torch::kLo}, {"b must have"});
-  test::expect_error<InvalidArgument>([&] { crossover_merge(a}, {"lengths must lie in [1, 3]"});
-  test::expect_error<InvalidArgument>([&] { crossover_merg}, {"lengths"});
-  test::expect_error<InvalidArgument>([&] { crossover_merge(a, a, longs({1, 1}), -1}, {"swap"});
-  test::expect_error<InvalidArgument>([&] { crossover_split(torch::zeros({2, }, {"merged"});
+  test::expect_error<InvalidArgument>([&] { crossover_merge(a, torch::zeros({2, 4}, torch::kLong), longs({1, 1})); }, {"b must have"});
+  test::expect_error<InvalidArgument>([&] { crossover_merge(a, a, longs({1, 4})); }, {"lengths must lie in [1, 3]"});
+  test::expect_error<InvalidArgument>([&] { crossover_merge(a, a, longs({1})); }, {"lengths"});
+  test::expect_error<InvalidArgument>([&] { crossover_merge(a, a, longs({1, 1}), -1, torch::ones({2})); }, {"swap"});
+  test::expect_error<InvalidArgument>([&] { crossover_split(torch::zeros({2, 5}), longs({1, 1})); }, {"merged"});
 }
 
 }  // namespace

@@ -43,9 +43,9 @@ TEST(IdentityPe, SinusoidalTableAndLengthLimit) {
   EXPECT_NEAR(t[3][1].item<float>(), std::cos(3.0), 1e-6);
   EXPECT_NEAR(t[3][2].item<float>(), std::sin(3.0 / 100.0), 1e-6);
   IdentityPe pe(4, 6);
-  test::expect_error<InvalidArgument>([&] { pe->forward(torch}, {"max_tokens = 6"});
-  test::expect_error<InvalidArgument>([&] { pe->forward(torch}, {"identity PE input"});
-  test::expect_error<InvalidArgument>([&] { pe->forward(torch::zeros({1, 4, 4}), torch::ten}, {"swap"});
+  test::expect_error<InvalidArgument>([&] { pe->forward(torch::zeros({1, 8, 4})); }, {"max_tokens = 6"});
+  test::expect_error<InvalidArgument>([&] { pe->forward(torch::zeros({1, 4, 5})); }, {"identity PE input"});
+  test::expect_error<InvalidArgument>([&] { pe->forward(torch::zeros({1, 4, 4}), torch::tensor({true, false})); }, {"swap"});
 }
 
 }  // namespace

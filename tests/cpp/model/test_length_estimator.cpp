@@ -26,8 +26,8 @@ TEST(LengthEstimator, BinsAndConfig) {
   LengthEstimator est(tiny_config());
   EXPECT_TRUE(torch::equal(est->length_to_bin(longs({1, 3, 10, 75, 90})), longs({0, 0, 7, 72, 72})));
   EXPECT_TRUE(torch::equal(est->bin_to_length(longs({0, 72})), longs({3, 75})));
-  test::expect_error<InvalidArgument>([&] { est->forward(to}, {"cond"});
-  test::expect_error<InvalidArgument>([&] { est->loss(torch::zeros({}, {"lengths"});
+  test::expect_error<InvalidArgument>([&] { est->forward(torch::zeros({2, 7})); }, {"cond"});
+  test::expect_error<InvalidArgument>([&] { est->loss(torch::zeros({2, 8}), longs({4})); }, {"lengths"});
 }
 
 // Two conditions mapped to 10 and 60 tokens: after 100 Adam steps the loss is below 0.05, argmax
@@ -51,7 +51,7 @@ TEST(LengthEstimator, TinyModelLearnsAToyMapping) {
   EXPECT_TRUE(torch::equal(est->sample_lengths(conds, gen, 0.1), lengths));
   auto g1 = seeded_generator(4), g2 = seeded_generator(4);
   EXPECT_TRUE(torch::equal(est->sample_lengths(conds, g1, 5.0), est->sample_lengths(conds, g2, 5.0)));
-  test::expect_error<InvalidArgument>([&] { est->sample_lengt}, {"temperature"});
+  test::expect_error<InvalidArgument>([&] { est->sample_lengths(conds, gen, 0.0); }, {"temperature"});
 }
 
 }  // namespace

@@ -58,6 +58,35 @@ TEST(Masking, ReplacementProportionsAre80_10_10) {
   EXPECT_NEAR(n / (256.0 * 60.0), 2.0 / M_PI, 0.05);
 }
 
+// Region masks select only inside one contiguous stretch of one or both persons' timelines, as
+// temporal editing masks them; with region_prob 0 nothing changes.
+TEST(Masking, RegionMasksSelectOneContiguousStretch) {
+  auto tokens = random_tokens(512, 40, 6);
+  auto lengths = torch::full({512}, 20, torch::kLong);
+  MaskingOptions regions;
+  regions.region_prob = 1.0;
+  auto gen = seeded_generator(4);
+  auto masked = mask_for_training(tokens, lengths, n_codes, gen, regions);
+  int one_person = 0;
+  for (int64_t b = 0; b < 512; ++b) {
+    auto sel = masked.selected[b].view({20, 2});  // [time, person]
+    auto times = sel.any(1).nonzero().view(-1);
+    ASSERT_GT(times.numel(), 0);
+    const int64_t first = times.min().item<int64_t>(), last = times.max().item<int64_t>();
+    EXPECT_LE(last - first + 1, 14) << "a region spans at most 70% of the 20 steps";
+    const bool p1 = sel.select(1, 0).any().item<bool>(), p2 = sel.select(1, 1).any().item<bool>();
+    one_person += p1 != p2;
+  }
+  EXPECT_NEAR(one_person / 512.0, 0.5, 0.08) << "half the regions hold one person";
+  auto g1 = seeded_generator(4), g2 = seeded_generator(4);
+  MaskingOptions off;
+  EXPECT_TRUE(torch::equal(mask_for_training(tokens, lengths, n_codes, g1, off).selected,
+                           mask_for_training(tokens, lengths, n_codes, g2).selected));
+  MaskingOptions bad;
+  bad.region_prob = 1.5;
+  EXPECT_THROW(bad.validate(), InvalidArgument);
+}
+
 TEST(Masking, DeterministicUnderASeed) {
   auto tokens = random_tokens(4, 20, 5);
   auto lengths = longs({10, 4, 7, 1});
@@ -82,7 +111,7 @@ TEST(Masking, CrossEntropyCountsOnlyMaskedPositions) {
   changed.masked_fill_(mask.logical_not().unsqueeze(2), 100.0);
   EXPECT_NEAR(masked_cross_entropy(changed, targets, mask).item<double>(), expected, 1e-5);
   EXPECT_EQ(masked_cross_entropy(logits, targets, torch::zeros({2, 6}, torch::kBool)).item<double>(), 0.0);
-  test::expect_error<InvalidArgument>([&] { masked_cross_entropy(logits, targets.nar}, {"targets"});
+  test::expect_error<InvalidArgument>([&] { masked_cross_entropy(logits, targets.narrow(1, 0, 5), mask); }, {"targets"});
 }
 
 TEST(Masking, StepUnrollRemasksTheLowestConfidencePredictions) {
@@ -107,13 +136,13 @@ TEST(Masking, StepUnrollRemasksTheLowestConfidencePredictions) {
 TEST(Masking, BadArgumentsNameThem) {
   auto gen = seeded_generator(0);
   auto tokens = random_tokens(2, 8, 1);
-  test::expect_error<InvalidArgument>([&] { mask_for_training(tokens, longs({5,}, {"lengths"});
-  test::expect_error<InvalidArgument>([&] { mask_for_training(tokens.view({16}), longs({4,}, {"tokens"});
-  test::expect_error<InvalidArgument>([&] { mask_for_training(tokens + n_codes, longs({4,}, {"tokens must hold codes"});
-  test::expect_error<InvalidArgument>([&] { mask_for_training(tokens, longs({4, 4}), n_codes, gen, {}, to}, {"tau"});
+  test::expect_error<InvalidArgument>([&] { mask_for_training(tokens, longs({5, 1}), n_codes, gen); }, {"lengths"});
+  test::expect_error<InvalidArgument>([&] { mask_for_training(tokens.view({16}), longs({4, 1}), n_codes, gen); }, {"tokens"});
+  test::expect_error<InvalidArgument>([&] { mask_for_training(tokens + n_codes, longs({4, 4}), n_codes, gen); }, {"tokens must hold codes"});
+  test::expect_error<InvalidArgument>([&] { mask_for_training(tokens, longs({4, 4}), n_codes, gen, {}, torch::tensor({0.1})); }, {"tau"});
   MaskingOptions bad;
   bad.mask_prob = 0.95;
-  test::expect_error<InvalidArgument>([&] { mask_for_training(tokens, longs({4, 4}),}, {"mask_prob"});
+  test::expect_error<InvalidArgument>([&] { mask_for_training(tokens, longs({4, 4}), n_codes, gen, bad); }, {"mask_prob"});
 }
 
 }  // namespace

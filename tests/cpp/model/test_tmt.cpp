@@ -42,7 +42,7 @@ TEST(TmtConfig, NamedConfigsValidateAndRoundTripThroughJson) {
   EXPECT_THROW(TmtConfig::from_json(R"({"layer": 2})", "x.json"), FormatError);
   EXPECT_THROW(TmtConfig::from_json(R"({"layers": "two"})", "x.json"), FormatError);
   test::expect_error<FormatError>([] { TmtConfig::from_json(R"({"heads": 5})", "x.json"); }, {"x.json", "heads"});
-  test::expect_error<InvalidArgument>([] { TmtCo}, {"allowed: default, paper"});
+  test::expect_error<InvalidArgument>([] { TmtConfig::named("huge"); }, {"allowed: default, paper"});
   auto trt = TrtConfig::named("paper");
   EXPECT_EQ(trt.layers, 8);
   EXPECT_EQ(trt.heads, 8);
@@ -117,13 +117,13 @@ TEST(Tmt, BadArgumentsAreInvalidArgumentNamingThem) {
   Tmt tmt(tiny_config());
   auto tokens = torch::zeros({2, 4}, torch::kLong);
   auto cond = torch::zeros({2, 8});
-  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens, l}, {"lengths"});
-  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens, longs({2, 2}), to}, {"cond"});
-  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens.view({8}), l}, {"tokens"});
-  test::expect_error<InvalidArgument>([&] { tmt->forward(torch::zeros({2, 18}, torch::kLong), l}, {"max_tokens"});
-  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens + 17, l}, {"tokens (real positions)"});
-  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens, longs({2, 2}), cond, tor}, {"drop_cond"});
-  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens, longs({2, 2}), cond, torch::Tensor(),}, {"swap"});
+  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens, longs({2, 3}), cond); }, {"lengths"});
+  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens, longs({2, 2}), torch::zeros({2, 7})); }, {"cond"});
+  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens.view({8}), longs({2, 2}), cond); }, {"tokens"});
+  test::expect_error<InvalidArgument>([&] { tmt->forward(torch::zeros({2, 18}, torch::kLong), longs({2, 2}), cond); }, {"max_tokens"});
+  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens + 17, longs({2, 2}), cond); }, {"tokens (real positions)"});
+  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens, longs({2, 2}), cond, torch::tensor({true})); }, {"drop_cond"});
+  test::expect_error<InvalidArgument>([&] { tmt->forward(tokens, longs({2, 2}), cond, torch::Tensor(), torch::zeros({2})); }, {"swap"});
 }
 
 // Two conditions, each mapped to a fixed interleaved pattern of 2n = 8 codes. Trained with the

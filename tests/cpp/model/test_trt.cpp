@@ -92,12 +92,12 @@ TEST(Trt, BadArgumentsAreInvalidArgumentNamingThem) {
   Trt trt(tiny_config());
   auto tokens = torch::zeros({1, 4, 3}, torch::kLong);
   auto cond = torch::zeros({1, 8});
-  test::expect_error<InvalidArgument>([&] { trt->forward(tokens, longs({0})}, {"layer must lie in [1, 2]"});
-  test::expect_error<InvalidArgument>([&] { trt->forward(tokens, longs({3})}, {"layer"});
-  test::expect_error<InvalidArgument>([&] { trt->forward(torch::zeros({1, 4, 4}, torch::kLong), longs({1})}, {"tokens"});
-  test::expect_error<InvalidArgument>([&] { trt->forward(tokens - 2, longs({1})}, {"tokens must lie in [-1, 7]"});
-  test::expect_error<InvalidArgument>([&] { trt->forward(tokens, longs({1})}, {"lengths"});
-  test::expect_error<InvalidArgument>([&] { trt->forward(tokens, longs({1}), longs({2}), to}, {"cond"});
+  test::expect_error<InvalidArgument>([&] { trt->forward(tokens, longs({0}), longs({2}), cond); }, {"layer must lie in [1, 2]"});
+  test::expect_error<InvalidArgument>([&] { trt->forward(tokens, longs({3}), longs({2}), cond); }, {"layer"});
+  test::expect_error<InvalidArgument>([&] { trt->forward(torch::zeros({1, 4, 4}, torch::kLong), longs({1}), longs({2}), cond); }, {"tokens"});
+  test::expect_error<InvalidArgument>([&] { trt->forward(tokens - 2, longs({1}), longs({2}), cond); }, {"tokens must lie in [-1, 7]"});
+  test::expect_error<InvalidArgument>([&] { trt->forward(tokens, longs({1}), longs({3}), cond); }, {"lengths"});
+  test::expect_error<InvalidArgument>([&] { trt->forward(tokens, longs({1}), longs({2}), torch::zeros({2, 8})); }, {"cond"});
 }
 
 // Two conditions, each with a fixed 3-layer pattern of 2n = 8 interleaved tokens. After 150 Adam

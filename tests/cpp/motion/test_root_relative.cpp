@@ -33,6 +33,23 @@ TEST(RootRelative, TheFormDoesNotDependOnWhereTheBodyIs) {
   EXPECT_NEAR(root_start(b)[0].item<double>() - root_start(a)[0].item<double>(), 2.5, 1e-4);
 }
 
+// The anchored form keeps each pelvis's X/Z where it is and every other joint relative to it.
+TEST(RootRelative, AnchoredFormKeepsWhereEachBodyStands) {
+  auto f = at::stack({walking_features(3, 0.4), walking_features(4, -1.3)});  // [2, 49, 262]
+  auto anchored = to_anchored(f);
+  EXPECT_LT((from_anchored(anchored) - f).abs().max().item<double>(), 1e-5);
+  EXPECT_LT((from_space(anchored, FeatureSpace::anchored, at::Tensor()) - f).abs().max().item<double>(), 1e-5);
+  EXPECT_TRUE(anchored.select(-1, 0).equal(f.select(-1, 0)));  // pelvis X
+  EXPECT_TRUE(anchored.select(-1, 2).equal(f.select(-1, 2)));  // pelvis Z
+  // Every other joint is what the root-relative form has: the pose does not depend on the place.
+  EXPECT_LT((pose_of(anchored, FeatureSpace::anchored) - to_root_relative(f)).abs().max().item<double>(), 1e-6);
+  auto shifted = walking_features(3, 2.9);  // person 1's motion 2.5 m further
+  EXPECT_NEAR((anchor_path(to_anchored(shifted)) - anchor_path(anchored[0])).select(-1, 0).mean().item<double>(), 2.5, 1e-4);
+  EXPECT_EQ(parse_feature_space("anchored"), FeatureSpace::anchored);
+  EXPECT_EQ(feature_space_name(FeatureSpace::root_relative), "root_relative");
+  EXPECT_THROW(parse_feature_space("relative"), InvalidArgument);
+}
+
 TEST(RootRelative, BadShapesAreRefused) {
   EXPECT_THROW(to_root_relative(at::zeros({5, 261})), InvalidArgument);
   EXPECT_THROW(root_start(at::zeros({262})), InvalidArgument);

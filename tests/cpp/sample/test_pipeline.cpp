@@ -9,6 +9,7 @@
 
 #include "hitmm/core/errors.h"
 #include "hitmm/sample/edit_blend.h"
+#include "hitmm/sample/model_dir.h"
 #include "hitmm/sample/pipeline.h"
 #include "tiny_model.h"
 

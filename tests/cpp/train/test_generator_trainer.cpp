@@ -10,6 +10,7 @@
 #include "hitmm/model/stage_files.h"
 #include "hitmm/core/atomic_file.h"
 #include "hitmm/core/errors.h"
+#include "hitmm/sample/model_dir.h"
 #include "hitmm/sample/pipeline.h"
 #include "hitmm/sample/random_model.h"
 #include "hitmm/text/builtin_text_encoder.h"

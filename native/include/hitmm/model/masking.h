@@ -11,6 +11,9 @@
 // mask_prob (0.8), a uniformly random code with probability random_prob (0.1), and is kept
 // otherwise (0.1). Pads become [PAD] = n_codes + 1; [MASK] = n_codes. All randomness comes from
 // the generator passed in.
+// With region_prob > 0 a sample is, with that probability, masked as an edit is: only inside a
+// contiguous stretch of its timeline (10-70% of it), of both persons or of one, selecting
+// max(1, round(gamma * m)) of the m region positions; the rest stays as context.
 #pragma once
 #include <ATen/core/Generator.h>
 #include <ATen/core/Tensor.h>
@@ -32,6 +35,7 @@ at::Tensor mask_counts(const at::Tensor& tau, const at::Tensor& lengths);
 struct MaskingOptions {
   double mask_prob = 0.8;    // selected -> [MASK]
   double random_prob = 0.1;  // selected -> random code; the rest are kept
+  double region_prob = 0.0;  // a sample masks only inside a contiguous time region (editing's masks)
   void validate() const;
 };
 

@@ -32,10 +32,11 @@ at::Tensor remask_counts(const at::Tensor& editable, int64_t iteration, int64_t 
 
 // cond [B, Dt]; lengths [B] int64 per-person token lengths n_b; known [B, 2n] int64 codes (read
 // where not editable); editable [B, 2n] bool (only real positions count) -> [B, 2n] int64 codes
-// at real positions, [PAD] after them. Inference mode and tmt->eval() are the caller's.
+// at real positions, [PAD] after them. swap [B] bool or undefined: the active role sits on the
+// odd positions (person 2) instead (identity_pe.h). Inference mode and tmt->eval() are the caller's.
 at::Tensor sample_base_layer(Tmt& tmt, const at::Tensor& cond, const at::Tensor& lengths,
                              const at::Tensor& known, const at::Tensor& editable,
                              const SamplingOptions& options, const at::Generator& generator,
-                             const IterationCallback& on_iteration = {});
+                             const IterationCallback& on_iteration = {}, const at::Tensor& swap = {});
 
 }  // namespace hitmm

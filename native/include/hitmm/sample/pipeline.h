@@ -8,7 +8,9 @@
 //             other is kept) and regenerated, decoded; outside the region the input is returned
 //             exactly, inside the regenerated motion is aligned to the input at the region's
 //             borders and crossfaded (smoothstep) over edit_crossfade_frames frames, so the seams
-//             are smooth.
+//             are smooth. When the text makes person 2 the one who acts ("the second person
+//             pushes the first", or any text naming no one while only person 2 is regenerated),
+//             person 2 takes the active role for the edit (edit_roles.h).
 //
 // Same seed and inputs -> the same interaction, bit for bit, on the same machine. A loaded
 // Pipeline is immutable: concurrent generate / edit calls are safe and give what sequential calls
@@ -75,7 +77,7 @@ class Pipeline {
 
   int64_t min_frames() const;  // shortest interaction the model makes
   int64_t max_frames() const;  // longest
-  double fps() const { return model_->fps; }
+  double fps() const;
   const GeneratorModel& model() const { return *model_; }
 
  private:

@@ -17,6 +17,6 @@ namespace hitmm {
 at::Tensor sample_residual_layers(Trt& trt, const at::Tensor& cond, const at::Tensor& lengths,
                                   const at::Tensor& base, const at::Tensor& known,
                                   const at::Tensor& editable, const SamplingOptions& options,
-                                  const at::Generator& generator);
+                                  const at::Generator& generator, const at::Tensor& swap = {});
 
 }  // namespace hitmm

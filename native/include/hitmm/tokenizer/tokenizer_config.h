@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <string>
 
+#include "hitmm/motion/root_relative.h"
+
 namespace hitmm {
 
 // Encoder and decoder: convolutions over time.
@@ -57,11 +59,16 @@ struct LossConfig {
 
 struct TokenizerConfig {
   std::string name = "default";
+  // The form of the features the tokenizer sees (motion/root_relative.h): "root_relative" (where
+  // each body stands is integrated from its velocities and placed from a start point) or
+  // "anchored" (each pelvis's X/Z in the pair's shared frame is in the tokens).
+  std::string space = "root_relative";
   ConvConfig conv;
   QuantizerConfig quantizer;
   LossConfig loss;
 
   int64_t downsampling() const { return int64_t{1} << conv.down_t; }  // frames per token
+  FeatureSpace feature_space() const { return parse_feature_space(space); }
   void validate() const;
 
   // {"name": ..., "conv": {...}, "quantizer": {...}, "loss": {...}}: every field, always.

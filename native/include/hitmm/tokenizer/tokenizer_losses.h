@@ -52,6 +52,7 @@ using WeightTotal = std::function<at::Tensor(const at::Tensor&)>;  // scalar -> 
 TokenizerLosses tokenizer_losses(const at::Tensor& prediction, const at::Tensor& target,
                                  const at::Tensor& commitment, const at::Tensor& mean,
                                  const at::Tensor& std, const LossConfig& weights,
-                                 const at::Tensor& frame_mask = {}, const WeightTotal& total = {});
+                                 const at::Tensor& frame_mask = {}, const WeightTotal& total = {},
+                                 FeatureSpace space = FeatureSpace::root_relative);
 
 }  // namespace hitmm

@@ -47,6 +47,8 @@ struct GeneratorTrainOptions {
   bool step_unroll = false;         // tmt: a second pass on the remasked first-pass predictions
                                     // (tau + 1/12, one inference iteration); twice the cost
   int64_t crop_tokens = 40;         // tmt / trt: random windows of at most this many tokens per person
+  double region_masks = 0.0;        // tmt: share of samples masked only inside a time region, as
+                                    // editing masks them (masking.h region_prob)
   std::string recipe_note;          // free text kept in the manifest's recipe
   std::string text_config;          // tmt: a TextEncoderConfig JSON file (empty: the default sizes)
   std::string init_from;            // a model folder whose files of this stage are the starting

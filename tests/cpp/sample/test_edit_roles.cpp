@@ -1,0 +1,42 @@
+// Who takes the active role in an edit (edit_roles.h).
+#include <gtest/gtest.h>
+
+#include "hitmm/sample/edit_roles.h"
+
+namespace hitmm {
+namespace {
+
+TEST(EditRoles, TheTextsSubjectIsTheActivePerson) {
+  EXPECT_EQ(text_subject("the second person pushes the first"), 1);
+  EXPECT_EQ(text_subject("The first person waves, and the second waves back."), 0);
+  EXPECT_EQ(text_subject("Person 2 kicks person 1 with the right leg"), 1);
+  EXPECT_EQ(text_subject("two people hug"), -1);
+  EXPECT_EQ(text_subject("one person pushes the other"), -1);
+  EXPECT_EQ(text_subject("they hug, then the second person steps back"), -1);
+}
+
+TEST(EditRoles, PersonTwoActsWhenTheTextOrTheEditMakesItTheOne) {
+  auto r = edit_roles("the second person pushes the first", EditPersons::second);
+  EXPECT_TRUE(r.swap);
+  EXPECT_EQ(r.text, "the first person pushes the second");
+  EXPECT_TRUE(edit_roles("the second person pushes the first", EditPersons::both).swap);
+  EXPECT_TRUE(edit_roles("the second person pushes the first", EditPersons::first).swap)
+      << "person 1 regenerated as the one pushed";
+  auto waves = edit_roles("one person waves", EditPersons::second);
+  EXPECT_TRUE(waves.swap) << "only person 2 regenerated, no subject named: person 2 acts";
+  EXPECT_EQ(waves.text, "one person waves");
+  EXPECT_FALSE(edit_roles("one person waves", EditPersons::both).swap);
+  EXPECT_FALSE(edit_roles("one person waves", EditPersons::first).swap);
+  auto reaction = edit_roles("the first person pushes the second, who staggers back", EditPersons::second);
+  EXPECT_FALSE(reaction.swap) << "a reaction: person 2 is regenerated in the passive role";
+  EXPECT_EQ(reaction.text, "the first person pushes the second, who staggers back");
+}
+
+TEST(EditRoles, SwappingPersonWordsKeepsEverythingElse) {
+  EXPECT_EQ(swap_person_words("The Second person hugs the first one."), "The First person hugs the second one.");
+  EXPECT_EQ(swap_person_words("person 1 pulls person 2; a second later"), "person 2 pulls person 1; a first later");
+  EXPECT_EQ(swap_person_words("two people wave"), "two people wave");
+}
+
+}  // namespace
+}  // namespace hitmm
