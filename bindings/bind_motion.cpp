@@ -67,6 +67,12 @@ void bind_interaction(py::module_& m) {
 
   m.def("load_json", &load_interaction_json, py::arg("path"), release(),
         "Reads an Interaction saved as JSON.");
+  m.def("interaction_to_json", &interaction_to_json, py::arg("interaction"), release(),
+        "The Interaction as JSON text (the schema of save_json, the same text it writes).");
+  m.def("interaction_from_json", &interaction_from_json, py::arg("text"),
+        py::arg("source_name") = "JSON text", release(),
+        "Reads an Interaction from JSON text (the schema of save_json); source_name names the "
+        "text in error messages.");
   m.def("convert_pair", [](const std::string& bvh1, const std::string& bvh2, double fps,
                            double metres_per_unit, bool skip_first_frame, const std::string& text) {
           CmuPairOptions o;

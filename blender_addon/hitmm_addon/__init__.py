@@ -1,4 +1,8 @@
-"""HiTMM for Blender: type a sentence, get a two-person interaction on two rigged characters."""
+"""HiTMM for Blender: type a sentence, get a two-person interaction on two rigged characters.
+
+Each module that defines Blender classes registers them itself; register() calls them in order
+(preferences, the scene and armature properties, the operators, the panels) and unregister() in
+reverse."""
 
 bl_info = {
     "name": "HiTMM Interactions",
@@ -12,43 +16,25 @@ bl_info = {
 
 if "bpy" in locals():
     import importlib
-    for _name in ("abi", "native", "jobs", "properties", "rig_data", "keyframes", "characters",
-                  "scene_takes", "operators", "ui"):
+    for _name in ("abi", "native", "jobs", "reporting", "rig_data", "keyframes", "characters",
+                  "scene_takes", "preferences", "properties", "operators", "ui"):
         if _name in locals():
             importlib.reload(locals()[_name])
 
-import bpy
-from bpy.props import StringProperty
+import bpy  # noqa: F401,E402  (marks a reload above)
 
-from . import native, operators, properties, ui
+from . import native, operators, preferences, properties, ui  # noqa: E402
 
-
-class HITMM_AP_preferences(bpy.types.AddonPreferences):
-    bl_idname = __package__
-    model_dir: StringProperty(name="Model folder", subtype='DIR_PATH',
-                              description="A hitmm model folder; empty: the model bundled with the add-on")
-
-    def draw(self, context):
-        layout = self.layout
-        layout.prop(self, "model_dir")
-        if native.load() is None:
-            layout.label(text=native.problem or "hitmm is not available", icon='ERROR')
-        else:
-            layout.label(text=f"hitmm {native.hitmm.__version__} from {native.source}", icon='CHECKMARK')
-
-
-classes = (HITMM_AP_preferences,) + operators.classes + ui.classes
+MODULES = (preferences, properties, operators, ui)
 
 
 def register():
-    properties.register()
-    for cls in classes:
-        bpy.utils.register_class(cls)
+    for module in MODULES:
+        module.register()
     if native.load() is None:
         print(f"HiTMM: {native.problem}")
 
 
 def unregister():
-    for cls in reversed(classes):
-        bpy.utils.unregister_class(cls)
-    properties.unregister()
+    for module in reversed(MODULES):
+        module.unregister()

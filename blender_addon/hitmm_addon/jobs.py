@@ -1,6 +1,10 @@
 """A model call on a worker thread (the native calls release the GIL, so Blender's UI keeps
-running), with progress and cancellation through hitmm's progress callback. No bpy."""
+running), with progress and cancellation through hitmm's progress callback; and the add-on's
+running job, one at a time, kept here for the session (the operators set it, the panel and the
+scene's read-only status properties read it). No bpy."""
 import threading
+
+running = None  # the Job the add-on is running now, or None
 
 
 class Job:

@@ -6,23 +6,18 @@ import bpy
 from bpy.props import EnumProperty, StringProperty
 from bpy_extras.io_utils import ImportHelper
 
-from . import characters, native, rig_data, scene_takes
-from .jobs import Job
-from .properties import PRESET_ITEMS
-from .rigmath import takes
+from . import characters, jobs, native, rig_data, scene_takes
+from .reporting import report_failure, run_reported
+from .rigmath import bone_names, takes
 
-running_job = None
+PRESET_ITEMS = [("AUTO", "Automatic", "The preset whose names match most bones")] + [
+    (key, label, f"{label} bone names") for key, label in bone_names.PRESET_LABELS.items()]
 
 
 def _model_dir(context):
     addon = context.preferences.addons.get(__package__)
     path = getattr(addon.preferences, "model_dir", "") if addon else ""
     return bpy.path.abspath(path) if path else None
-
-
-def _active_take(scene):
-    s = scene.hitmm
-    return s.takes[s.active_take] if 0 <= s.active_take < len(s.takes) else None
 
 
 def _is_cancel(job):
@@ -41,22 +36,19 @@ class _ModelJob:
         if native.load() is None:
             cls.poll_message_set(native.problem or "hitmm is not available")
             return False
-        if running_job is not None:
+        if jobs.running is not None:
             cls.poll_message_set("HiTMM is already running")
             return False
         return True
 
     def execute(self, context):
-        global running_job
-        try:
-            work = self.prepare(context)
-        except (ValueError, RuntimeError) as e:
-            self.report({'ERROR'}, f"HiTMM: {e}")
-            return {'CANCELLED'}
-        job = Job(work, self.verb)
+        return run_reported(self, lambda: self._start(context))
+
+    def _start(self, context):
+        job = jobs.Job(self.prepare(context), self.verb)
         if bpy.app.background or not context.window_manager.windows:
             return self._conclude(context, job.run())
-        running_job = self._job = job.start()
+        jobs.running = self._job = job.start()
         wm = context.window_manager
         wm.progress_begin(0, 100)
         self._timer = wm.event_timer_add(0.1, window=context.window)
@@ -79,12 +71,11 @@ class _ModelJob:
         return self._conclude(context, job)
 
     def _stop(self, context):
-        global running_job
         if getattr(self, "_timer", None) is not None:
             context.window_manager.event_timer_remove(self._timer)
             context.window_manager.progress_end()
             self._timer = None
-        running_job = None
+        jobs.running = None
 
     def cancel(self, context):
         """Blender ends the run (the window closes, another file is opened): stop the worker."""
@@ -98,17 +89,13 @@ class _ModelJob:
             if _is_cancel(job):
                 s.last_status = "Cancelled"
                 self.report({'WARNING'}, "HiTMM: cancelled; nothing was changed")
-            else:
-                s.last_status = f"Failed: {job.error}"
-                self.report({'ERROR'}, f"HiTMM: {job.error}")
-            return {'CANCELLED'}
-        try:
-            message = self.finish(context, job.result)
-        except (ValueError, RuntimeError) as e:
-            s.last_status = f"Failed: {e}"
-            self.report({'ERROR'}, f"HiTMM: {e}")
-            return {'CANCELLED'}
-        s.last_status = message
+                return {'CANCELLED'}
+            return report_failure(self, job.error, s)
+        return run_reported(self, lambda: self._finished(context, job.result), s)
+
+    def _finished(self, context, result):
+        message = self.finish(context, result)
+        context.scene.hitmm.last_status = message
         self.report({'INFO'}, message)
         return {'FINISHED'}
 
@@ -169,7 +156,7 @@ class HITMM_OT_edit(_ModelJob, bpy.types.Operator):
     def prepare(self, context):
         scene = context.scene
         s = scene.hitmm
-        take = _active_take(scene)
+        take = scene_takes.active_take(scene)
         if take is None:
             raise ValueError("There is no take to edit: generate or load an interaction first")
         prompt = s.edit_prompt.strip()
@@ -198,8 +185,8 @@ class HITMM_OT_cancel(bpy.types.Operator):
     bl_label = "Cancel"
 
     def execute(self, context):
-        if running_job is not None:
-            running_job.cancel()
+        if jobs.running is not None:
+            jobs.running.cancel()
         return {'FINISHED'}
 
 
@@ -216,12 +203,11 @@ class HITMM_OT_load_interaction(bpy.types.Operator, ImportHelper):
         return native.load() is not None
 
     def execute(self, context):
-        try:
-            inter = native.load().load_json(self.filepath)
-            take = scene_takes.add_generated(context.scene, inter)
-        except (ValueError, RuntimeError) as e:
-            self.report({'ERROR'}, f"HiTMM: {e}")
-            return {'CANCELLED'}
+        return run_reported(self, lambda: self._load(context))
+
+    def _load(self, context):
+        inter = native.load().load_json(self.filepath)
+        take = scene_takes.add_generated(context.scene, inter)
         self.report({'INFO'}, f"Loaded '{take.name}' ({inter.n_frames} frames)")
         return {'FINISHED'}
 
@@ -235,16 +221,14 @@ class HITMM_OT_create_characters(bpy.types.Operator):
                                            ('RIGIFY', "Rigify metarigs", "")])
 
     def execute(self, context):
+        return run_reported(self, lambda: self._create(context))
+
+    def _create(self, context):
         s = context.scene.hitmm
         kind = s.character_kind if self.kind == 'SCENE' else self.kind
         if context.object is not None and context.object.mode != 'OBJECT':
             bpy.ops.object.mode_set(mode='OBJECT')
-        try:
-            rigs = characters.create_pair(context, kind)
-        except RuntimeError as e:
-            self.report({'ERROR'}, f"HiTMM: {e}")
-            return {'CANCELLED'}
-        s.person1, s.person2 = rigs
+        s.person1, s.person2 = characters.create_pair(context, kind)
         return {'FINISHED'}
 
 
@@ -256,11 +240,13 @@ class HITMM_OT_auto_map(bpy.types.Operator):
     preset: EnumProperty(name="Preset", items=PRESET_ITEMS)
 
     def execute(self, context):
+        return run_reported(self, lambda: self._map(context))
+
+    def _map(self, context):
         s = context.scene.hitmm
         obj = scene_takes.characters(context.scene)[int(s.mapping_person)]
         if obj is None or obj.type != 'ARMATURE':
-            self.report({'ERROR'}, "HiTMM: choose the character's armature first")
-            return {'CANCELLED'}
+            raise ValueError("choose the character's armature first")
         preset = rig_data.fill_mapping(obj, self.preset)
         found = len(rig_data.mapping_of(obj))
         self.report({'INFO'}, f"{obj.name}: {found} of 22 joints mapped ({preset or 'no preset matched'})")
@@ -274,15 +260,13 @@ class HITMM_OT_reapply_take(bpy.types.Operator):
     bl_options = {'REGISTER', 'UNDO'}
 
     def execute(self, context):
-        take = _active_take(context.scene)
+        return run_reported(self, lambda: self._reapply(context))
+
+    def _reapply(self, context):
+        take = scene_takes.active_take(context.scene)
         if take is None:
-            self.report({'ERROR'}, "HiTMM: there is no take")
-            return {'CANCELLED'}
-        try:
-            scene_takes.reapply(context.scene, take)
-        except (ValueError, RuntimeError) as e:
-            self.report({'ERROR'}, f"HiTMM: {e}")
-            return {'CANCELLED'}
+            raise ValueError("there is no take")
+        scene_takes.reapply(context.scene, take)
         return {'FINISHED'}
 
 
@@ -294,11 +278,11 @@ class HITMM_OT_accept_take(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        take = _active_take(context.scene)
+        take = scene_takes.active_take(context.scene)
         return take is not None and take.pending
 
     def execute(self, context):
-        scene_takes.accept(context.scene, _active_take(context.scene))
+        scene_takes.accept(context.scene, scene_takes.active_take(context.scene))
         return {'FINISHED'}
 
 
@@ -310,14 +294,24 @@ class HITMM_OT_revert_take(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        take = _active_take(context.scene)
+        take = scene_takes.active_take(context.scene)
         return take is not None and take.pending
 
     def execute(self, context):
-        scene_takes.revert(context.scene, _active_take(context.scene))
+        scene_takes.revert(context.scene, scene_takes.active_take(context.scene))
         return {'FINISHED'}
 
 
 classes = (HITMM_OT_generate, HITMM_OT_edit, HITMM_OT_cancel, HITMM_OT_load_interaction,
            HITMM_OT_create_characters, HITMM_OT_auto_map, HITMM_OT_reapply_take,
            HITMM_OT_accept_take, HITMM_OT_revert_take)
+
+
+def register():
+    for cls in classes:
+        bpy.utils.register_class(cls)
+
+
+def unregister():
+    for cls in reversed(classes):
+        bpy.utils.unregister_class(cls)

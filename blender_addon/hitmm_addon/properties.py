@@ -3,7 +3,7 @@ import bpy
 from bpy.props import (BoolProperty, CollectionProperty, EnumProperty, FloatProperty, IntProperty,
                        PointerProperty, StringProperty)
 
-from .rigmath import bone_names
+from . import jobs, scene_takes
 
 
 def _is_armature(self, obj):
@@ -13,31 +13,21 @@ def _is_armature(self, obj):
 def _show_active_take(self, context):
     if self.active_take_silent or not (0 <= self.active_take < len(self.takes)):
         return
-    from . import scene_takes
     scene_takes.show_take(context.scene, self.takes[self.active_take])
 
 
-def _running_job():
-    from . import operators
-    return operators.running_job
-
-
 def _running(self):
-    return _running_job() is not None
+    return jobs.running is not None
 
 
 def _status(self):
-    job = _running_job()
+    job = jobs.running
     return job.text if job is not None else self.last_status
 
 
 def _progress(self):
-    job = _running_job()
+    job = jobs.running
     return 100.0 * job.fraction if job is not None else 0.0
-
-
-PRESET_ITEMS = [("AUTO", "Automatic", "The preset whose names match most bones")] + [
-    (key, label, f"{label} bone names") for key, label in bone_names.PRESET_LABELS.items()]
 
 
 class HITMM_PG_bone_map(bpy.types.PropertyGroup):

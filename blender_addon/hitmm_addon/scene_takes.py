@@ -2,9 +2,6 @@
 armature stops everything before anything is written), writing one action per character, keeping
 the interaction itself in a Text block so a take can be edited later, switching, accepting and
 reverting takes."""
-import os
-import tempfile
-
 import bpy
 import numpy as np
 
@@ -17,15 +14,9 @@ PERSON_LABELS = ("Person 1", "Person 2")
 def store_interaction(inter, label):
     """The interaction's JSON in a new Text block; returns the block's name. The JSON is broken
     into one line per array row: a Text block fills one 800 kB line 70x slower than many."""
-    fd, path = tempfile.mkstemp(suffix=".json")
-    os.close(fd)
-    try:
-        inter.save_json(path)
-        with open(path, encoding="utf-8") as f:
-            text = bpy.data.texts.new(f"hitmm {label}.json")
-            text.from_string(f.read().replace("],", "],\n"))
-    finally:
-        os.remove(path)
+    json_text = native.load().interaction_to_json(inter).replace("],", "],\n")
+    text = bpy.data.texts.new(f"hitmm {label}.json")
+    text.from_string(json_text)
     text.use_fake_user = True
     return text.name
 
@@ -34,13 +25,7 @@ def load_interaction(text_name):
     text = bpy.data.texts.get(text_name)
     if text is None:
         raise ValueError(f"the interaction of this take (Text '{text_name}') is missing")
-    fd, path = tempfile.mkstemp(suffix=".json")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text.as_string())
-        return native.load().load_json(path)
-    finally:
-        os.remove(path)
+    return native.load().interaction_from_json(text.as_string(), source_name=f"Text '{text_name}'")
 
 
 def sources_of(inter):
@@ -229,6 +214,12 @@ def show_take(scene, take):
             if obj.animation_data is None:
                 obj.animation_data_create()
             obj.animation_data.action = action
+
+
+def active_take(scene):
+    """The take selected in the list, or None."""
+    s = scene.hitmm
+    return s.takes[s.active_take] if 0 <= s.active_take < len(s.takes) else None
 
 
 def find_take(scene, name):

@@ -1,7 +1,7 @@
 """The HiTMM tab of the 3D View sidebar."""
 import bpy
 
-from . import native, operators
+from . import native, scene_takes
 
 
 class HITMM_UL_takes(bpy.types.UIList):
@@ -94,7 +94,7 @@ class HITMM_PT_takes(_Sidebar, bpy.types.Panel):
         layout = self.layout
         s = context.scene.hitmm
         layout.template_list("HITMM_UL_takes", "", s, "takes", s, "active_take", rows=3)
-        take = operators._active_take(context.scene)
+        take = scene_takes.active_take(context.scene)
         if take is not None and take.pending:
             row = layout.row(align=True)
             row.operator("hitmm.accept_take", icon='CHECKMARK')
@@ -150,3 +150,13 @@ class HITMM_PT_advanced(_Sidebar, bpy.types.Panel):
 
 classes = (HITMM_UL_takes, HITMM_UL_mapping, HITMM_PT_main, HITMM_PT_characters, HITMM_PT_takes,
            HITMM_PT_edit, HITMM_PT_mapping, HITMM_PT_advanced)
+
+
+def register():
+    for cls in classes:
+        bpy.utils.register_class(cls)
+
+
+def unregister():
+    for cls in reversed(classes):
+        bpy.utils.unregister_class(cls)

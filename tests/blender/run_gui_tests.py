@@ -31,8 +31,8 @@ STEPS = 4            # stand-in model steps of a run
 MAIN_THREAD = threading.get_ident()
 
 
-def ops_module():
-    return sys.modules[sup.ADDON + ".operators"]
+def jobs_module():
+    return sys.modules[sup.ADDON + ".jobs"]
 
 
 def hitmm_state():
@@ -103,7 +103,7 @@ def start_run(model):
     check(model.threads[0] != MAIN_THREAD, "the model runs on a worker thread, not Blender's main thread")
     check(hitmm_state().running and not bpy.ops.hitmm.generate.poll(),
           "while it runs the add-on says so and Generate cannot start a second run")
-    return ops_module().running_job
+    return jobs_module().running
 
 
 def step_to(model, i):
@@ -273,7 +273,7 @@ def gui_opening_another_file_during_a_run_stops_it():
     job = yield from start_run(model)
     yield from step_to(model, 1)
     bpy.ops.wm.read_homefile()
-    check(job.cancelled and ops_module().running_job is None, "the run is cancelled with the file it ran in")
+    check(job.cancelled and jobs_module().running is None, "the run is cancelled with the file it ran in")
     model.gate.release()
     yield from wait_until(lambda: job.done, "the worker to end")
     sup.clean_scene()

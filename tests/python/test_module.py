@@ -79,6 +79,30 @@ def test_convert_pair_and_json_round_trip(cmu_pair, tmp_path):
     assert back.text == "soldiers march"
 
 
+def test_json_text_round_trip_matches_the_file(cmu_pair, tmp_path):
+    inter = hitmm.convert_pair(*cmu_pair, text="soldiers march")
+    text = hitmm.interaction_to_json(inter)
+    path = tmp_path / "pair.json"
+    inter.save_json(str(path))
+    assert text == path.read_text(encoding="utf-8")
+    back = hitmm.interaction_from_json(text)
+    np.testing.assert_allclose(back.joints, inter.joints, atol=1e-6)
+    np.testing.assert_allclose(back.rotations, inter.rotations, atol=1e-6)
+    np.testing.assert_allclose(back.contacts, inter.contacts, atol=1e-6)
+    assert (back.text, back.seed, back.fps, back.n_frames) == ("soldiers march", inter.seed, 30.0, 61)
+
+
+def test_json_text_errors_name_the_source_and_the_problem(cmu_pair):
+    with pytest.raises(ValueError, match="my take.*not valid JSON"):
+        hitmm.interaction_from_json("{not json", source_name="my take")
+    with pytest.raises(ValueError, match="JSON text.*hitmm.interaction"):
+        hitmm.interaction_from_json('{"format": "something else"}')
+    text = hitmm.interaction_to_json(hitmm.convert_pair(*cmu_pair))
+    assert '"version":1' in text
+    with pytest.raises(ValueError, match="version"):
+        hitmm.interaction_from_json(text.replace('"version":1', '"version":7'))
+
+
 def test_threads_can_be_set():
     before = hitmm.num_threads()
     hitmm.set_num_threads(1)
