@@ -10,7 +10,7 @@ from . import characters, jobs, native, rig_data, scene_takes
 from .reporting import report_failure, run_reported
 from .rigmath import bone_names, takes
 
-PRESET_ITEMS = [("AUTO", "Automatic", "The preset whose names match most bones")] + [
+PRESET_ITEMS = [("AUTO", "Automatic", "From the rig's structure and rest pose (names only break ties)")] + [
     (key, label, f"{label} bone names") for key, label in bone_names.PRESET_LABELS.items()]
 
 
@@ -233,7 +233,7 @@ class HITMM_OT_create_characters(bpy.types.Operator):
 
 
 class HITMM_OT_auto_map(bpy.types.Operator):
-    """Fill the bone mapping of the chosen character from a name preset"""
+    """Fill the bone mapping of the chosen character from its structure, or from a name preset"""
     bl_idname = "hitmm.auto_map"
     bl_label = "Auto-Map Bones"
     bl_options = {'REGISTER', 'UNDO'}
@@ -249,7 +249,11 @@ class HITMM_OT_auto_map(bpy.types.Operator):
             raise ValueError("choose the character's armature first")
         preset = rig_data.fill_mapping(obj, self.preset)
         found = len(rig_data.mapping_of(obj))
-        self.report({'INFO'}, f"{obj.name}: {found} of 22 joints mapped ({preset or 'no preset matched'})")
+        unsure = rig_data.unsure_joints(obj)
+        check = f"; check {', '.join(unsure)}" if unsure else ""
+        source = "from its structure" if self.preset == "AUTO" else "by name"
+        self.report({'INFO'}, f"{obj.name}: {found} of 22 joints mapped {source} "
+                              f"({preset or 'no preset matched'}){check}")
         return {'FINISHED'}
 
 

@@ -30,9 +30,16 @@ def _progress(self):
     return 100.0 * job.fraction if job is not None else 0.0
 
 
+def _bone_chosen(self, context):
+    self.confidence = 1.0   # a bone picked by hand is what the user wants
+
+
 class HITMM_PG_bone_map(bpy.types.PropertyGroup):
     joint: StringProperty(name="Joint", description="SMPL joint")
-    bone: StringProperty(name="Bone", description="Bone of this armature driven by the joint (empty: none)")
+    bone: StringProperty(name="Bone", description="Bone of this armature driven by the joint (empty: none)",
+                         update=_bone_chosen)
+    confidence: FloatProperty(name="Confidence", default=1.0, min=0.0, max=1.0,
+                              description="How sure Auto-Map was of this bone (below 0.75: check it)")
 
 
 class HITMM_PG_take(bpy.types.PropertyGroup):

@@ -2,9 +2,10 @@
 armature's joint -> bone mapping (Object.hitmm_mapping)."""
 import numpy as np
 
-from .rigmath import bone_names, smpl
+from .rigmath import automap, bone_names, smpl
 from .rigmath.retarget import TargetRig
 from .rigmath.rotations import orthonormalize
+from .rigmath.structure import UNSURE
 
 
 class RigError(ValueError):
@@ -17,21 +18,51 @@ def mapping_of(obj):
     return {m.joint: m.bone for m in obj.hitmm_mapping if m.bone and m.bone in bones}
 
 
+def _is_driven(obj, bone):
+    """Keys on the bone are overridden: it has an active constraint."""
+    return any(c.enabled and c.influence > 0 for c in obj.pose.bones[bone.name].constraints)
+
+
+def rig_description(obj):
+    """The armature's bones for the structural mapper: names, parents (indices, -1), rest heads
+    and tails [N, 3] in armature space, whether each deforms and whether its keys take effect."""
+    bones = obj.data.bones
+    names = [b.name for b in bones]
+    index = {n: i for i, n in enumerate(names)}
+    return dict(names=names, parents=[index[b.parent.name] if b.parent else -1 for b in bones],
+                heads=np.array([b.head_local for b in bones]).reshape(-1, 3),
+                tails=np.array([b.tail_local for b in bones]).reshape(-1, 3),
+                use=[b.use_deform for b in bones], keyable=[not _is_driven(obj, b) for b in bones])
+
+
+def structural_mapping(obj, presets=True):
+    """rigmath.automap.AutoMap of the armature (presets=False: from its structure alone)."""
+    return automap.auto_map(**rig_description(obj), presets=presets)
+
+
 def fill_mapping(obj, preset=None):
-    """Fills the object's mapping list from a preset (None: the best-matching preset).
-    Returns the preset used."""
-    names = [b.name for b in obj.data.bones]
+    """Fills the object's mapping list from a preset, or with preset None or "AUTO" from the
+    rig's structure (name presets breaking ties), each joint with its confidence. Returns the
+    preset used (None when the structure alone decided)."""
     if preset in (None, "AUTO"):
-        preset, mapping = bone_names.auto_map(names)
+        found = structural_mapping(obj)
+        preset, mapping, confidence = found.preset or None, found.mapping, found.confidence
     else:
-        mapping = bone_names.map_with_preset(names, preset)
+        mapping = bone_names.map_with_preset([b.name for b in obj.data.bones], preset)
+        confidence = {}
     obj.hitmm_mapping.clear()
     for joint in smpl.JOINT_NAMES:
         item = obj.hitmm_mapping.add()
         item.joint = joint
         item.bone = mapping.get(joint, "")
+        item.confidence = confidence.get(joint, 1.0)
     obj.hitmm_preset = preset or ""
     return preset
+
+
+def unsure_joints(obj):
+    """Joints of the mapping list whose bone the auto-mapper was not sure of."""
+    return [m.joint for m in obj.hitmm_mapping if m.bone and m.confidence < UNSURE]
 
 
 def check_armature(obj, label):

@@ -1,7 +1,8 @@
 """The HiTMM tab of the 3D View sidebar."""
 import bpy
 
-from . import native, scene_takes
+from . import native, rig_data, scene_takes
+from .rigmath.structure import UNSURE
 
 
 class HITMM_UL_takes(bpy.types.UIList):
@@ -15,7 +16,8 @@ class HITMM_UL_takes(bpy.types.UIList):
 class HITMM_UL_mapping(bpy.types.UIList):
     def draw_item(self, context, layout, data, item, icon, active_data, active_propname, index):
         split = layout.split(factor=0.4)
-        split.label(text=item.joint)
+        unsure = bool(item.bone) and item.confidence < UNSURE
+        split.label(text=item.joint, icon='ERROR' if unsure else 'NONE')
         split.prop_search(item, "bone", data.data, "bones", text="")
 
 
@@ -130,9 +132,13 @@ class HITMM_PT_mapping(_Sidebar, bpy.types.Panel):
             layout.label(text="Choose the armature first")
             return
         row = layout.row(align=True)
-        row.label(text=f"Preset: {obj.hitmm_preset or 'none'}")
+        row.label(text=f"Preset: {obj.hitmm_preset or 'none (structure)'}")
         row.operator_menu_enum("hitmm.auto_map", "preset", text="Auto-Map")
         layout.template_list("HITMM_UL_mapping", "", obj, "hitmm_mapping", obj, "hitmm_mapping_index", rows=6)
+        unsure = rig_data.unsure_joints(obj)
+        if unsure:
+            layout.label(text=f"Check {len(unsure)} unsure joint{'s' if len(unsure) > 1 else ''}: "
+                              f"{', '.join(unsure[:4])}{'...' if len(unsure) > 4 else ''}", icon='ERROR')
 
 
 class HITMM_PT_advanced(_Sidebar, bpy.types.Panel):

@@ -64,6 +64,7 @@ def test_addon_retargets_cmu_onto_a_generated_rigify_rig_through_its_fk_controls
     scene.hitmm.person1 = rig
     inter = rt.load_cmu(scene)
     assert rig.hitmm_preset == "RIGIFY_FK", rig.hitmm_preset
+    assert sys.modules["hitmm_addon.rig_data"].unsure_joints(rig) == []
     assert len(rt.check_every_frame_keyed(rig, scene.frame_start, inter.n_frames)) == 22
     switches = sys.modules["hitmm_addon.rigmath.bone_names"].RIGIFY_FK_SWITCHES
     for holder, name in (("thigh_parent.L", "IK_FK"), ("upper_arm_parent.R", "FK_limb_follow"),

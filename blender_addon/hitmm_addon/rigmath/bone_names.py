@@ -65,11 +65,33 @@ PRESETS = {
         "x_ankle": ["foot_{s}"], "x_foot": ["ball_{s}"], "x_collar": ["clavicle_{s}"],
         "x_shoulder": ["upperarm_{s}"], "x_elbow": ["lowerarm_{s}"], "x_wrist": ["hand_{s}"],
     }),
+    "CC": _sided({
+        "pelvis": ["CC_Base_Hip"], "spine1": ["CC_Base_Waist"], "spine2": ["CC_Base_Spine01"],
+        "spine3": ["CC_Base_Spine02"], "neck": ["CC_Base_NeckTwist01"], "head": ["CC_Base_Head"],
+        "x_hip": ["CC_Base_{S}_Thigh"], "x_knee": ["CC_Base_{S}_Calf"], "x_ankle": ["CC_Base_{S}_Foot"],
+        "x_foot": ["CC_Base_{S}_ToeBase"], "x_collar": ["CC_Base_{S}_Clavicle"],
+        "x_shoulder": ["CC_Base_{S}_Upperarm"], "x_elbow": ["CC_Base_{S}_Forearm"], "x_wrist": ["CC_Base_{S}_Hand"],
+    }),
+    "VROID": _sided({
+        "pelvis": ["J_Bip_C_Hips"], "spine1": ["J_Bip_C_Spine"], "spine2": ["J_Bip_C_Chest"],
+        "spine3": ["J_Bip_C_UpperChest", "J_Bip_C_Chest"], "neck": ["J_Bip_C_Neck"], "head": ["J_Bip_C_Head"],
+        "x_hip": ["J_Bip_{S}_UpperLeg"], "x_knee": ["J_Bip_{S}_LowerLeg"], "x_ankle": ["J_Bip_{S}_Foot"],
+        "x_foot": ["J_Bip_{S}_ToeBase"], "x_collar": ["J_Bip_{S}_Shoulder"], "x_shoulder": ["J_Bip_{S}_UpperArm"],
+        "x_elbow": ["J_Bip_{S}_LowerArm"], "x_wrist": ["J_Bip_{S}_Hand"],
+    }),
+    "DAZ_G8": _sided({
+        "pelvis": ["hip"], "spine1": ["abdomenLower"], "spine2": ["chestLower"], "spine3": ["chestUpper"],
+        "neck": ["neckLower"], "head": ["head"], "x_hip": ["{s}ThighBend"], "x_knee": ["{s}Shin"],
+        "x_ankle": ["{s}Foot"], "x_foot": ["{s}Toe"], "x_collar": ["{s}Collar"], "x_shoulder": ["{s}ShldrBend"],
+        "x_elbow": ["{s}ForearmBend"], "x_wrist": ["{s}Hand"],
+    }),
 }
 
 PRESET_LABELS = {
-    "SMPL": "SMPL / AMASS", "RIGIFY_FK": "Rigify FK controls", "RIGIFY_METARIG": "Rigify metarig",
+    "SMPL": "SMPL / AMASS", "RIGIFY_FK": "Rigify FK controls", "RIGIFY_METARIG": "Rigify / Blender human metarig",
     "RIGIFY_DEF": "Rigify DEF bones", "MIXAMO": "Mixamo", "UNREAL": "Unreal mannequin",
+    "CC": "Character Creator / iClone / ActorCore (CC_Base_)", "VROID": "VRoid / VRM (J_Bip_)",
+    "DAZ_G8": "Daz Genesis 8",
 }
 
 # Rigify switch properties (custom properties of e.g. upper_arm_parent.L, thigh_parent.L, torso)
