@@ -1,7 +1,8 @@
 """The HiTMM tab of the 3D View sidebar."""
 import bpy
 
-from . import native, operators
+from . import native, rig_data, scene_takes
+from .rigmath.structure import UNSURE
 
 
 class HITMM_UL_takes(bpy.types.UIList):
@@ -15,7 +16,8 @@ class HITMM_UL_takes(bpy.types.UIList):
 class HITMM_UL_mapping(bpy.types.UIList):
     def draw_item(self, context, layout, data, item, icon, active_data, active_propname, index):
         split = layout.split(factor=0.4)
-        split.label(text=item.joint)
+        unsure = bool(item.bone) and item.confidence < UNSURE
+        split.label(text=item.joint, icon='ERROR' if unsure else 'NONE')
         split.prop_search(item, "bone", data.data, "bones", text="")
 
 
@@ -94,7 +96,7 @@ class HITMM_PT_takes(_Sidebar, bpy.types.Panel):
         layout = self.layout
         s = context.scene.hitmm
         layout.template_list("HITMM_UL_takes", "", s, "takes", s, "active_take", rows=3)
-        take = operators._active_take(context.scene)
+        take = scene_takes.active_take(context.scene)
         if take is not None and take.pending:
             row = layout.row(align=True)
             row.operator("hitmm.accept_take", icon='CHECKMARK')
@@ -130,9 +132,13 @@ class HITMM_PT_mapping(_Sidebar, bpy.types.Panel):
             layout.label(text="Choose the armature first")
             return
         row = layout.row(align=True)
-        row.label(text=f"Preset: {obj.hitmm_preset or 'none'}")
+        row.label(text=f"Preset: {obj.hitmm_preset or 'none (structure)'}")
         row.operator_menu_enum("hitmm.auto_map", "preset", text="Auto-Map")
         layout.template_list("HITMM_UL_mapping", "", obj, "hitmm_mapping", obj, "hitmm_mapping_index", rows=6)
+        unsure = rig_data.unsure_joints(obj)
+        if unsure:
+            layout.label(text=f"Check {len(unsure)} unsure joint{'s' if len(unsure) > 1 else ''}: "
+                              f"{', '.join(unsure[:4])}{'...' if len(unsure) > 4 else ''}", icon='ERROR')
 
 
 class HITMM_PT_advanced(_Sidebar, bpy.types.Panel):
@@ -150,3 +156,13 @@ class HITMM_PT_advanced(_Sidebar, bpy.types.Panel):
 
 classes = (HITMM_UL_takes, HITMM_UL_mapping, HITMM_PT_main, HITMM_PT_characters, HITMM_PT_takes,
            HITMM_PT_edit, HITMM_PT_mapping, HITMM_PT_advanced)
+
+
+def register():
+    for cls in classes:
+        bpy.utils.register_class(cls)
+
+
+def unregister():
+    for cls in reversed(classes):
+        bpy.utils.unregister_class(cls)
