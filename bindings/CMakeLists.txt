@@ -15,10 +15,12 @@ target_precompile_headers(_hitmm PRIVATE <ATen/ATen.h>)
 target_link_libraries(_hitmm PRIVATE hitmm_data hitmm_sample)
 set_target_properties(_hitmm PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${HITMM_PYTHON_DIR}/hitmm)
 
-set(hitmm_py_files __init__.py __init__.pyi py.typed model.py)
+set(hitmm_py_files __init__.py __init__.pyi py.typed model.py _python_check.py)
 foreach(f ${hitmm_py_files})
   configure_file(python/hitmm/${f} ${HITMM_PYTHON_DIR}/hitmm/${f} COPYONLY)
 endforeach()
+# The Python the module is built for, checked by the package at import (_python_check.py).
+configure_file(python/hitmm/_build_info.py.in ${HITMM_PYTHON_DIR}/hitmm/_build_info.py @ONLY)
 
 # The Blender add-on as one installable zip, carrying this build's native module and the bundled
 # model: cmake --build build --target addon_zip  ->  build/hitmm_addon.zip

@@ -3,14 +3,9 @@
 The native core lives in ``hitmm._hitmm``; this package re-exports it. Coordinates everywhere:
 metres, Y-up, floor at y = 0, both persons in one world frame, 22 joints in SMPL order.
 """
-import sys
+from ._python_check import check as _check_python
 
-if sys.version_info[:2] != (3, 11):
-    raise ImportError(
-        "hitmm's native module was built for Python 3.11 (Debian's python3, the one Debian's "
-        f"Blender embeds); this is Python {sys.version_info[0]}.{sys.version_info[1]}: rebuild it "
-        "with cmake -DPython_EXECUTABLE=<this interpreter>"
-    )
+_check_python()
 
 from ._hitmm import (  # noqa: E402
     SAMPLING_DEFAULTS,
