@@ -16,6 +16,8 @@ find_package(Torch REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.0 REQUIRED)
 
+# Where the Python package is assembled (bindings/) and where hitmm export finds it (native/).
+set(HITMM_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
 add_subdirectory(native)
 if(HITMM_BUILD_PYTHON)
   add_subdirectory(bindings)

@@ -7,7 +7,6 @@ find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.6 REQUIRED CONFIG)
 
-set(HITMM_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
 set(Python_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
 
 pybind11_add_module(_hitmm module.cpp bind_motion.cpp bind_pipeline.cpp)

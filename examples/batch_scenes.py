@@ -3,11 +3,14 @@ add-on (the staging is the add-on's hitmm_addon.preview, as in scripts/blender_s
 
     blender -b -P examples/batch_scenes.py -- prompts.txt outdir/ [--seconds 4] [--seed 0]
         [--characters smpl|rigify] [--model-dir DIR] [--interaction FILE.json] [--filmstrip N]
+        [--export fbx] [--export glb]
 
 prompts.txt holds one prompt per line (blank lines and lines starting with # are skipped).
 --interaction puts the given hitmm interaction file on the characters instead of generating
 (to try the pipeline without a model). --filmstrip N writes an N-frame filmstrip (NAME_strip.png)
-besides the middle-frame preview. Exits with code 1 if any prompt failed."""
+besides the middle-frame preview. --export fbx / --export glb (either or both) also writes both
+characters with their animation as NAME.fbx / NAME.glb through Blender's FBX and glTF exporters.
+Exits with code 1 if any prompt failed."""
 import argparse
 import importlib
 import os
@@ -31,6 +34,8 @@ def parse_args():
     p.add_argument("--model-dir", default="")
     p.add_argument("--interaction", default="", help="a hitmm .json to use instead of generating")
     p.add_argument("--filmstrip", type=int, default=0, help="also a filmstrip of this many frames")
+    p.add_argument("--export", action="append", choices=("fbx", "glb"), default=[],
+                   help="also export the characters with their animation in this format (repeatable)")
     return p.parse_args(argv)
 
 
@@ -92,7 +97,13 @@ def main():
                 preview.filmstrip(scene, os.path.join(os.path.abspath(args.outdir), name + "_strip.png"),
                                   n=args.filmstrip)
             bpy.ops.wm.save_as_mainfile(filepath=os.path.join(os.path.abspath(args.outdir), name + ".blend"))
-            print(f"batch_scenes: {name}: {scene.hitmm.takes[0].n_frames} frames -> {name}.blend, {name}.png")
+            if args.export:
+                paths = [os.path.join(os.path.abspath(args.outdir), f"{name}.{fmt}") for fmt in dict.fromkeys(args.export)]
+                importlib.import_module("hitmm_addon.export").export_files(
+                    bpy.context, [scene.hitmm.person1, scene.hitmm.person2], paths,
+                    animation_name=scene.hitmm.takes[0].name)
+            extra = "".join(f", {name}.{fmt}" for fmt in dict.fromkeys(args.export))
+            print(f"batch_scenes: {name}: {scene.hitmm.takes[0].n_frames} frames -> {name}.blend, {name}.png{extra}")
         except Exception as e:
             failed += 1
             print(f"batch_scenes: {name}: FAILED: {e}")

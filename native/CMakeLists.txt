@@ -112,6 +112,15 @@ add_executable(hitmm
   cli/bench_summary.cpp
   cli/generate_command.cpp
   cli/eval_command.cpp
+  cli/export_command.cpp
+  cli/blender_process.cpp
 )
 target_link_libraries(hitmm PRIVATE hitmm_data hitmm_sample hitmm_train hitmm_eval CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(hitmm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# hitmm export runs this script in Blender, with the built Python package on PYTHONPATH.
+if(HITMM_BUILD_PYTHON)
+  set(hitmm_export_python_dir ${HITMM_PYTHON_DIR})
+endif()
+target_compile_definitions(hitmm PRIVATE
+  HITMM_EXPORT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/blender_export.py"
+  HITMM_PYTHON_PACKAGE_DIR="${hitmm_export_python_dir}")

@@ -41,7 +41,7 @@ if(HITMM_BUILD_PYTHON)
       COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --python-exit-code 1
               --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_tests.py)
     set_tests_properties(blender_tests PROPERTIES
-      ENVIRONMENT "PYTHONPATH=${HITMM_PYTHON_DIR};HITMM_TEST_DATA_DIR=${HITMM_TEST_DATA_DIR}")
+      ENVIRONMENT "PYTHONPATH=${HITMM_PYTHON_DIR};HITMM_TEST_DATA_DIR=${HITMM_TEST_DATA_DIR};HITMM_CLI=$<TARGET_FILE:hitmm>")
     # The add-on in a real window (its threaded, modal Generate; undo): needs an X server, Xvfb.
     find_program(XVFB_RUN_EXECUTABLE xvfb-run)
     if(XVFB_RUN_EXECUTABLE)

@@ -13,14 +13,14 @@ bl_info = {
 if "bpy" in locals():
     import importlib
     for _name in ("abi", "native", "jobs", "properties", "rig_data", "keyframes", "characters",
-                  "scene_takes", "operators", "ui"):
+                  "scene_takes", "operators", "export", "skeleton_characters", "export_operator", "ui"):
         if _name in locals():
             importlib.reload(locals()[_name])
 
 import bpy
 from bpy.props import StringProperty
 
-from . import native, operators, properties, ui
+from . import export_operator, native, operators, properties, ui
 
 
 class HITMM_AP_preferences(bpy.types.AddonPreferences):
@@ -37,7 +37,7 @@ class HITMM_AP_preferences(bpy.types.AddonPreferences):
             layout.label(text=f"hitmm {native.hitmm.__version__} from {native.source}", icon='CHECKMARK')
 
 
-classes = (HITMM_AP_preferences,) + operators.classes + ui.classes
+classes = (HITMM_AP_preferences,) + operators.classes + export_operator.classes + ui.classes
 
 
 def register():

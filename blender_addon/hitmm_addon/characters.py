@@ -28,14 +28,15 @@ def _activate(context, obj):
     context.view_layer.objects.active = obj
 
 
-def create_smpl_armature(context, name, location):
-    """An armature whose bones are the 22 SMPL joints in a T-pose, toe tips on the floor."""
+def create_smpl_armature(context, name, location, rest=None):
+    """An armature whose bones are the 22 SMPL joints in a T-pose, toe tips on the floor; rest:
+    its joint positions [22,3] (hitmm's Y-up frame), default a neutral SMPL body."""
     arm = bpy.data.armatures.new(name)
     obj = bpy.data.objects.new(name, arm)
     context.collection.objects.link(obj)
     obj.location = location
     _activate(context, obj)
-    heads = smpl.rest_positions() @ Y_UP_TO_Z_UP.T
+    heads = (smpl.rest_positions() if rest is None else np.asarray(rest, dtype=np.float64)) @ Y_UP_TO_Z_UP.T
     heads[:, 2] -= heads[:, 2].min() - 0.02
     bpy.ops.object.mode_set(mode='EDIT')
     try:

@@ -100,6 +100,7 @@ class HITMM_PT_takes(_Sidebar, bpy.types.Panel):
             row.operator("hitmm.accept_take", icon='CHECKMARK')
             row.operator("hitmm.revert_take", icon='LOOP_BACK')
         layout.operator("hitmm.reapply_take", icon='FILE_REFRESH')
+        layout.operator("hitmm.export_take", icon='EXPORT')
 
 
 class HITMM_PT_edit(_Sidebar, bpy.types.Panel):

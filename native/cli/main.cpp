@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   hitmm::cli::add_train_command(app);
   hitmm::cli::add_bench_command(app);
   hitmm::cli::add_eval_command(app);
+  hitmm::cli::add_export_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
