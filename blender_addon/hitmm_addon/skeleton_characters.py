@@ -5,11 +5,29 @@ the retargeter's rotation and a location that puts its head exactly on its joint
 distances vary a little from frame to frame, which rotations alone cannot follow)."""
 import bpy
 import numpy as np
+from mathutils import Vector
 
 from . import characters, keyframes, rig_data
 from .rigmath import joint_follow, retarget, smpl, takes
 
 NAMES = ("Person 1", "Person 2")
+# Blender's FBX importer connects a bone whose only child's head lies on its axis at its length,
+# and a connected bone ignores its location keys: every bone with children has its tail turned
+# this far (radians, 0.11 degrees) off the line to its child's head, so that none is connected.
+TAIL_TILT = 0.002
+
+
+def _tilt_tails(context, rig):
+    context.view_layer.objects.active = rig
+    bpy.ops.object.mode_set(mode='EDIT')
+    try:
+        for bone in rig.data.edit_bones:
+            if bone.children:
+                v = bone.tail - bone.head
+                side = v.cross(Vector((0.0, 0.0, 1.0)) if abs(v.normalized().z) < 0.9 else Vector((1.0, 0.0, 0.0)))
+                bone.tail = bone.head + v + side.normalized() * (v.length * TAIL_TILT)
+    finally:
+        bpy.ops.object.mode_set(mode='OBJECT')
 
 
 def create(context, inter, names=NAMES):
@@ -20,6 +38,7 @@ def create(context, inter, names=NAMES):
             rest = smpl.rest_positions(np.asarray(inter.offsets(p), dtype=np.float64))
             rig = characters.create_smpl_armature(context, name, (0.0, 0.0, 0.0), rest=rest)
             made.append(rig)
+            _tilt_tails(context, rig)
             made.append(characters.add_skin(context, rig))
     except Exception:
         for obj in made:

@@ -36,12 +36,13 @@ def run_export(*args, expect=0):
     return done
 
 
-def import_heads(path, armatures, bones):
+def import_heads(path, armatures, bones, fps=30):
     """[2, T, len(bones), 3] bone heads of the imported file, and its frames."""
     out = path + ".heads.npz"
     done = subprocess.run([bpy.app.binary_path, "-b", "--factory-startup", "--python-exit-code", "1",
                            "--python", os.path.join(HERE, "import_joints.py"), "--", path, out,
-                           ",".join(armatures), ",".join(bones)], capture_output=True, text=True)
+                           ",".join(armatures), ",".join(bones), str(int(round(fps)))],
+                          capture_output=True, text=True)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     data = np.load(out)
     return data["heads"], data["frames"]
@@ -92,7 +93,7 @@ def test_export_round_trip_of_a_generated_interaction_within_1cm_on_every_frame(
     assert all(e <= TOLERANCE_M for e in errors.values()), errors
 
 
-def characters_blend(folder, names):
+def characters_blend(folder, names, filename="characters.blend"):
     """A .blend holding one add-on SMPL armature (with its skin) per name, saved to folder."""
     scene = sup.clean_scene()
     characters = sys.modules["hitmm_addon.characters"]
@@ -102,7 +103,7 @@ def characters_blend(folder, names):
         characters.add_skin(bpy.context, rig)
         rig.hitmm_mapping.clear()       # mapped by the export's auto-map, as a user's rig would be
         rigs.append(rig)
-    path = os.path.join(folder, "characters.blend")
+    path = os.path.join(folder, filename)
     bpy.ops.wm.save_as_mainfile(filepath=path, copy=True)
     return scene, rigs, path
 
@@ -144,12 +145,12 @@ def test_export_errors_for_a_blend_without_two_armatures_and_unknown_names():
         f.write("an earlier export")
     done = run_export("--in", json_path, "--characters", blend, "--fbx", fbx, expect=2)
     assert "holds 1 armature(s)" in done.stderr and "'Solo'" in done.stderr, done.stderr
-    _, _, blend = characters_blend(folder, ["Ann", "Ben"])
+    _, _, blend = characters_blend(folder, ["Ann", "Ben"], "two.blend")
     done = run_export("--in", json_path, "--characters", blend, "--armatures", "Ann,Carl", "--fbx", fbx, expect=2)
     assert "no armature named 'Carl'" in done.stderr and "'Ann', 'Ben'" in done.stderr, done.stderr
     with open(fbx) as f:
         assert f.read() == "an earlier export", "a failed export replaced the earlier file"
-    assert sorted(os.listdir(folder)) == ["characters.blend", "march.json", "out.fbx"], os.listdir(folder)
+    assert sorted(os.listdir(folder)) == ["characters.blend", "march.json", "out.fbx", "two.blend"], os.listdir(folder)
 
 
 def test_export_take_button_writes_the_active_take():
