@@ -175,3 +175,31 @@ def test_export_take_button_writes_the_active_take():
     assert len(frames) == take.n_frames
     error = float(np.linalg.norm(heads - expected, axis=-1).max())
     assert error <= TOLERANCE_M, error
+
+
+def test_batch_scenes_exports_each_prompt():
+    """examples/batch_scenes.py --export fbx --export glb writes NAME.fbx and NAME.glb beside the
+    .blend (with --interaction, so no model runs), readable by others as any file the user writes."""
+    folder = workdir()
+    json_path = os.path.join(folder, "march.json")
+    sup.cmu_interaction().save_json(json_path)
+    prompts = os.path.join(folder, "prompts.txt")
+    with open(prompts, "w") as f:
+        f.write("two soldiers march\n")
+    out = os.path.join(folder, "out")
+    done = subprocess.run([bpy.app.binary_path, "-b", "--factory-startup", "--python-exit-code", "1", "--python",
+                           os.path.join(sup.ROOT, "examples", "batch_scenes.py"), "--", prompts, out,
+                           "--interaction", json_path, "--export", "fbx", "--export", "glb"],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    names = sorted(os.listdir(out))
+    assert names == ["001_two_soldiers_march." + e for e in ("blend", "fbx", "glb", "png")], names
+    umask = os.umask(0)
+    os.umask(umask)
+    for e in ("fbx", "glb"):
+        path = os.path.join(out, "001_two_soldiers_march." + e)
+        assert os.path.getsize(path) > 10000
+        assert os.stat(path).st_mode & 0o777 == 0o666 & ~umask, oct(os.stat(path).st_mode)
+    heads, frames = import_heads(os.path.join(out, "001_two_soldiers_march.glb"),
+                                 ["HiTMM Person 1", "HiTMM Person 2"], ["pelvis", "l_wrist"])
+    assert len(frames) == 61 and np.ptp(heads[:, :, 0, :2], axis=1).max() > 0.1, "the characters do not move"
