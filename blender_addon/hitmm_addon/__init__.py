@@ -17,15 +17,16 @@ bl_info = {
 if "bpy" in locals():
     import importlib
     for _name in ("abi", "native", "jobs", "reporting", "rig_data", "keyframes", "characters",
-                  "scene_takes", "preferences", "properties", "operators", "ui"):
+                  "scene_takes", "preferences", "properties", "operators", "export",
+                  "skeleton_characters", "export_operator", "ui"):
         if _name in locals():
             importlib.reload(locals()[_name])
 
 import bpy  # noqa: F401,E402  (marks a reload above)
 
-from . import native, operators, preferences, properties, ui  # noqa: E402
+from . import export_operator, native, operators, preferences, properties, ui  # noqa: E402
 
-MODULES = (preferences, properties, operators, ui)
+MODULES = (preferences, properties, operators, export_operator, ui)
 
 
 def register():
