@@ -51,6 +51,9 @@ void bind_interaction(py::module_& m) {
       .def_readonly("fps", &Interaction::fps)
       .def_readonly("text", &Interaction::text)
       .def_readonly("seed", &Interaction::seed)
+      .def_readonly("reading", &Interaction::reading,
+                    "how the generator read text when it mapped or lacked words, e.g. "
+                    "'\"two friends hug\" (embrace -> hug; unknown: old)'; '' otherwise")
       .def("offsets", [](const Interaction& i, int p) { return tensor_to_numpy(i.offsets(p)); },
            py::arg("person"), "Rest offsets [22, 3] of person 0 or 1 (median bone lengths).")
       .def("save_json", [](const Interaction& i, const std::string& path) {

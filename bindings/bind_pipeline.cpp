@@ -35,7 +35,20 @@ ProgressCallback progress_of(const py::object& callback) {
   };
 }
 
-py::tuple result_tuple(GenerateResult&& r) { return py::make_tuple(std::move(r.interactions), std::move(r.warnings)); }
+py::dict reading_dict(const PromptReading& r) {
+  py::list mappings;
+  for (const auto& m : r.mappings) mappings.append(py::make_tuple(m.word, m.as));
+  py::dict out;
+  out["text"] = r.text;
+  out["mappings"] = mappings;
+  out["unknown"] = r.unknown;
+  out["description"] = r.describe();
+  return out;
+}
+
+py::tuple result_tuple(GenerateResult&& r) {
+  return py::make_tuple(std::move(r.interactions), std::move(r.warnings), reading_dict(r.reading));
+}
 
 }  // namespace
 
@@ -50,9 +63,10 @@ void bind_pipeline(py::module_& m) {
           "generate",
           [](const Pipeline& p, const std::string& text, int64_t frames, double seconds, uint64_t seed,
              int64_t variations, int64_t iterations, double cfg_tmt, double cfg_trt, double temperature,
-             int64_t top_k, double choice_noise, const py::object& progress) {
+             int64_t top_k, double choice_noise, const py::object& progress, bool wordnet) {
             GenerateOptions o;
             o.text = text;
+            o.wordnet = wordnet;
             o.frames = frames;
             o.seconds = seconds;
             o.seed = seed;
@@ -68,14 +82,16 @@ void bind_pipeline(py::module_& m) {
           },
           py::arg("text"), py::arg("frames"), py::arg("seconds"), py::arg("seed"), py::arg("variations"),
           py::arg("iterations"), py::arg("cfg_tmt"), py::arg("cfg_trt"), py::arg("temperature"),
-          py::arg("top_k"), py::arg("choice_noise"), py::arg("progress"), "-> ([Interaction], [warning])")
+          py::arg("top_k"), py::arg("choice_noise"), py::arg("progress"), py::arg("wordnet") = true,
+          "-> ([Interaction], [warning], reading {text, mappings [(word, as)], unknown, description})")
       .def(
           "edit",
           [](const Pipeline& p, const Interaction& source, const std::string& text, int64_t start, int64_t end,
              const std::string& persons, uint64_t seed, int64_t iterations, double cfg_tmt, double cfg_trt,
-             double temperature, int64_t top_k, double choice_noise, const py::object& progress) {
+             double temperature, int64_t top_k, double choice_noise, const py::object& progress, bool wordnet) {
             EditOptions o;
             o.text = text;
+            o.wordnet = wordnet;
             o.start = start;
             o.end = end;
             o.persons = parse_edit_persons(persons);
@@ -91,7 +107,20 @@ void bind_pipeline(py::module_& m) {
           },
           py::arg("interaction"), py::arg("text"), py::arg("start"), py::arg("end"), py::arg("persons"),
           py::arg("seed"), py::arg("iterations"), py::arg("cfg_tmt"), py::arg("cfg_trt"), py::arg("temperature"),
-          py::arg("top_k"), py::arg("choice_noise"), py::arg("progress"), "-> ([Interaction], [warning])")
+          py::arg("top_k"), py::arg("choice_noise"), py::arg("progress"), py::arg("wordnet") = true,
+          "-> ([Interaction], [warning], reading)")
+      .def(
+          "read",
+          [](const Pipeline& p, const std::string& text, bool wordnet) {
+            std::vector<std::string> warnings;
+            PromptReading r;
+            {
+              py::gil_scoped_release unlocked;
+              r = p.read(text, wordnet, warnings);
+            }
+            return py::make_tuple(reading_dict(r), warnings);
+          },
+          py::arg("text"), py::arg("wordnet") = true, "How the model reads a text -> (reading, [warning])")
       .def_property_readonly("fps", &Pipeline::fps)
       .def_property_readonly("min_frames", &Pipeline::min_frames)
       .def_property_readonly("max_frames", &Pipeline::max_frames)

@@ -16,6 +16,7 @@ packages=(
   libtorch-dev libopenblas0-openmp libgloo-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   nlohmann-json3-dev libgtest-dev libgmock-dev libcli11-dev
+  wordnet-base  # the lexical front end reads its database (/usr/share/wordnet)
   blender
   xvfb xauth  # the Blender GUI tests (tests/blender/run_gui_tests.py) run Blender's window under xvfb-run
 )

@@ -51,6 +51,7 @@ void check_out(const std::string& out) {
 
 void report(const GenerateResult& r, const std::string& out, double seconds) {
   for (const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
+  if (r.reading.changed()) std::cerr << "read as: " << r.reading.describe() << "\n";
   const int64_t count = static_cast<int64_t>(r.interactions.size());
   for (int64_t v = 0; v < count; ++v) {
     const auto& inter = r.interactions[static_cast<size_t>(v)];
@@ -60,6 +61,11 @@ void report(const GenerateResult& r, const std::string& out, double seconds) {
     }
   }
   std::cout << "in " << seconds << " s\n";
+}
+
+void add_wordnet_flag(CLI::App& cmd, bool& wordnet) {
+  cmd.add_flag_callback("--no-wordnet", [&wordnet] { wordnet = false; },
+                        "read the text word for word: no WordNet for the words the model lacks");
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -92,6 +98,7 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--variations", o->variations, "how many interactions [1, 64]")->capture_default_str();
   cmd->add_option("--model", *model, "a model folder (default: the bundled model)");
   cmd->add_option("--out", *out, "FILE.json, FILE.bvh (one per person) or FILE.npy")->required();
+  add_wordnet_flag(*cmd, o->wordnet);
   add_sampling_options(*cmd, o->sampling);
   cmd->callback([o, model, out] {
     run_guarded("generate", [&] {
@@ -118,6 +125,7 @@ void add_edit_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "the same seed gives the same edit")->capture_default_str();
   cmd->add_option("--model", *model, "a model folder (default: the bundled model)");
   cmd->add_option("--out", *out, "FILE.json, FILE.bvh or FILE.npy")->required();
+  add_wordnet_flag(*cmd, o->wordnet);
   add_sampling_options(*cmd, o->sampling);
   cmd->callback([o, model, in, out, persons] {
     run_guarded("edit", [&] {

@@ -80,6 +80,7 @@ std::string interaction_to_json(const Interaction& in) {
   j["n_frames"] = in.n_frames();
   j["text"] = in.text;
   j["seed"] = in.seed;
+  if (!in.reading.empty()) j["reading"] = in.reading;  // optional: older readers skip it
   j["units"] = "metres";
   j["up"] = "+Y";
   j["floor_y"] = 0.0;
@@ -131,6 +132,11 @@ Interaction interaction_from_json(const std::string& text, const std::string& so
     const double fps = j.value("fps", 30.0);
     Interaction out = Interaction::from_joints(at::stack(joints), j.value("text", ""),
                                                j.value("seed", int64_t{-1}), fps);
+    const auto reading = j.find("reading");
+    if (reading != j.end()) {
+      if (!reading->is_string()) throw FormatError(source + ": \"reading\" must be a string");
+      out.reading = reading->get<std::string>();
+    }
     if (complete) {
       out.rotations = at::stack(rotations);
       out.contacts = at::stack(contacts);

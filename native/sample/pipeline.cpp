@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "hitmm/model/crossover.h"
 #include "hitmm/motion/errors.h"
@@ -14,6 +15,7 @@
 #include "hitmm/sample/edit_blend.h"
 #include "hitmm/sample/residual_sampler.h"
 #include "hitmm/text/caption_tokenizer.h"
+#include "hitmm/text/wordnet.h"
 #include "hitmm/tokenizer/motion_tokenizer.h"
 #include "hitmm/tokenizer/quantizer.h"
 
@@ -60,19 +62,29 @@ std::pair<at::Tensor, at::Tensor> motion_of(const at::Tensor& features) {
   return {at::stack({a.positions, b.positions}), at::stack({a.rotations, b.rotations})};
 }
 
-at::Tensor encode_text(const GeneratorModel& m, const std::string& text, int64_t copies,
+// The reading's words -> cond [copies, Dt]; a warning when none of them is known.
+at::Tensor encode_text(const GeneratorModel& m, const PromptReading& reading, int64_t copies,
                        std::vector<std::string>& warnings) {
-  check_caption(text);
-  auto batch = m.text->tokenize(std::vector<std::string>(static_cast<size_t>(copies), text));
+  auto batch = m.text->tokenize(std::vector<std::string>(static_cast<size_t>(copies), reading.text));
   if (batch.n_unknown[0] == batch.n_words[0]) {
-    warnings.push_back("no word of \"" + text + "\" is in the model's vocabulary of " +
+    warnings.push_back("no word of \"" + reading.text + "\" is in the model's vocabulary of " +
                        std::to_string(m.text->vocabulary().size()) +
                        " words; the motion follows no text (unconditioned)");
   }
   return m.text->encode_tokens(batch);  // [copies, Dt]
 }
 
+// What an Interaction keeps of the reading: "" when the text was read as written.
+std::string reading_note(const PromptReading& reading) { return reading.changed() ? reading.describe() : ""; }
+
 }  // namespace
+
+// The front end of this model's vocabulary, built at the first read that asks for WordNet.
+struct FrontEndSlot {
+  std::once_flag once;
+  std::shared_ptr<const LexicalFrontEnd> front_end;
+  std::string error;  // why there is none
+};
 
 EditPersons parse_edit_persons(const std::string& text) {
   if (text == "both") return EditPersons::both;
@@ -85,8 +97,35 @@ Pipeline Pipeline::load(const std::string& dir) {
   return Pipeline(load_model_dir(dir.empty() ? default_model_dir() : dir));
 }
 
-Pipeline::Pipeline(std::shared_ptr<const GeneratorModel> model) : model_(std::move(model)) {
+Pipeline::Pipeline(std::shared_ptr<const GeneratorModel> model)
+    : model_(std::move(model)), front_end_(std::make_shared<FrontEndSlot>()) {
   if (!model_) throw InvalidArgument("Pipeline: no model");
+}
+
+PromptReading Pipeline::read(const std::string& text, bool wordnet, std::vector<std::string>& warnings) const {
+  const Vocabulary& vocabulary = model_->text->vocabulary();
+  check_caption(text);
+  if (!wordnet) return read_verbatim(vocabulary, text);
+  FrontEndSlot& slot = *front_end_;
+  std::call_once(slot.once, [&] {
+    try {
+      slot.front_end = std::make_shared<const LexicalFrontEnd>(vocabulary, shared_wordnet(default_wordnet_dir()));
+    } catch (const Error& e) {
+      slot.error = e.what();
+    }
+  });
+  const std::string fallback = "; the words the model lacks stay unknown (install Debian's wordnet-base, or set "
+                               "HITMM_WORDNET_DIR to a WordNet 3 dict folder)";
+  if (!slot.front_end) {
+    warnings.push_back("WordNet front end off: " + slot.error + fallback);
+    return read_verbatim(vocabulary, text);
+  }
+  try {
+    return slot.front_end->read(text);
+  } catch (const FormatError& e) {
+    warnings.push_back("WordNet front end off for this text: " + std::string(e.what()) + fallback);
+    return read_verbatim(vocabulary, text);
+  }
 }
 
 int64_t Pipeline::min_frames() const {
@@ -124,7 +163,8 @@ GenerateResult Pipeline::generate(const GenerateOptions& o, const ProgressCallba
   auto generator = seeded_generator(o.seed);
   GenerateResult result;
   report(0.0, "text");
-  auto cond = encode_text(m, o.text, V, result.warnings);  // [V, Dt]
+  result.reading = read(o.text, o.wordnet, result.warnings);
+  auto cond = encode_text(m, result.reading, V, result.warnings);  // [V, Dt]
   at::Tensor lengths;                                       // [V] per-person token lengths
   if (frames > 0) {
     lengths = at::full({V}, (frames - 1 + ds - 1) / ds, at::kLong);
@@ -157,6 +197,7 @@ GenerateResult Pipeline::generate(const GenerateOptions& o, const ProgressCallba
     auto [joints, rotations] = motion_of(absolute[v].narrow(1, 0, F));  // [2, F + 1, 22, 3 | 4]
     result.interactions.push_back(
         Interaction::from_motion(joints, rotations, o.text, static_cast<int64_t>(o.seed), m.fps));
+    result.interactions.back().reading = reading_note(result.reading);
   }
   report(1.0, "done");
   return result;
@@ -182,7 +223,8 @@ GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
   auto generator = seeded_generator(o.seed);
   GenerateResult result;
   report(0.0, "text");
-  auto cond = encode_text(m, o.text, 1, result.warnings);  // [1, Dt]
+  result.reading = read(o.text, o.wordnet, result.warnings);
+  auto cond = encode_text(m, result.reading, 1, result.warnings);  // [1, Dt]
 
   RvqVae tokenizer = m.tokenizer;
   const int64_t ds = tokenizer->downsampling();
@@ -233,6 +275,7 @@ GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
   }
   out.fps = source.fps;
   out.text = o.text;
+  out.reading = reading_note(result.reading);
   out.seed = static_cast<int64_t>(o.seed);
   out.validate();
   result.interactions.push_back(std::move(out));

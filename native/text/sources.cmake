@@ -1,8 +1,11 @@
-# Sources of the text layer (caption tokenizer and vocabulary, text encoders).
+# Sources of the text layer (caption tokenizer and vocabulary, WordNet front end, text encoders).
 set(HITMM_TEXT_SOURCES
   text/caption_tokenizer.cpp
   text/text_file.cpp
   text/vocabulary.cpp
+  text/wordnet.cpp
+  text/stop_words.cpp
+  text/lexical_front_end.cpp
   text/token_batch.cpp
   text/text_config.cpp
   text/text_transformer.cpp

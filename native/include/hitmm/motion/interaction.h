@@ -17,6 +17,8 @@ struct Interaction {
   double fps = 30.0;
   std::string text;      // the sentence that made it (or a description)
   int64_t seed = -1;     // the seed that made it; -1 when it was not generated
+  std::string reading;   // how the generator read text when it changed or lacked words, e.g.
+                         // "\"two old friends hug warmly\" (embrace -> hug; unknown: old)"; "" otherwise
 
   int64_t n_frames() const;
   // Checks shapes, dtypes, finiteness and fps; InvalidArgument naming the field otherwise.

@@ -10,6 +10,12 @@
 //             borders and crossfaded (smoothstep) over edit_crossfade_frames frames, so the seams
 //             are smooth.
 //
+// The text is read first (lexical_front_end.h): a word the model's vocabulary lacks is read as the
+// closest vocabulary word in WordNet ("embrace" -> hug) or left unknown; the reading is returned
+// (GenerateResult::reading) and kept on each Interaction (Interaction::reading). The WordNet
+// database (default_wordnet_dir()) is loaded at the first call that needs it; when it is missing
+// or corrupt, every result carries a warning naming the file and the words are read as written.
+//
 // Same seed and inputs -> the same interaction, bit for bit, on the same machine. A loaded
 // Pipeline is immutable: concurrent generate / edit calls are safe and give what sequential calls
 // give. Errors: InvalidArgument naming the field and the allowed range; Cancelled when the
@@ -24,6 +30,7 @@
 #include "hitmm/motion/interaction.h"
 #include "hitmm/sample/mask_sampler.h"
 #include "hitmm/sample/model_dir.h"
+#include "hitmm/text/lexical_front_end.h"
 
 namespace hitmm {
 
@@ -40,6 +47,7 @@ struct GenerateOptions {
   double seconds = 0.0;    // used when frames == 0; 0 = estimated
   uint64_t seed = 0;
   int64_t variations = 1;  // [1, max_variations]
+  bool wordnet = true;     // read unknown words through WordNet; false: word for word
   SamplingOptions sampling;
 };
 
@@ -53,13 +61,17 @@ struct EditOptions {
   int64_t end = 0;         // one past its last frame
   EditPersons persons = EditPersons::both;
   uint64_t seed = 0;
+  bool wordnet = true;     // as GenerateOptions::wordnet
   SamplingOptions sampling;
 };
 
 struct GenerateResult {
   std::vector<Interaction> interactions;
   std::vector<std::string> warnings;  // e.g. every word of the text is unknown to the model
+  PromptReading reading;              // how the text was read: the words used, mapped, unknown
 };
+
+struct FrontEndSlot;  // the WordNet front end, loaded at first use (pipeline.cpp)
 
 class Pipeline {
  public:
@@ -72,6 +84,10 @@ class Pipeline {
   GenerateResult edit(const Interaction& source, const EditOptions& options,
                       const ProgressCallback& progress = {}) const;
 
+  // How the model reads a text (as generate does): InvalidArgument for a caption the tokenizer
+  // refuses; a warning appended to `warnings` when the WordNet database cannot be used.
+  PromptReading read(const std::string& text, bool wordnet, std::vector<std::string>& warnings) const;
+
   int64_t min_frames() const;  // shortest interaction the model makes
   int64_t max_frames() const;  // longest
   double fps() const { return model_->fps; }
@@ -79,6 +95,7 @@ class Pipeline {
 
  private:
   std::shared_ptr<const GeneratorModel> model_;
+  std::shared_ptr<FrontEndSlot> front_end_;
 };
 
 }  // namespace hitmm

@@ -1,0 +1,89 @@
+// The lexical front end: words the model's vocabulary lacks -> the closest words it has, by WordNet.
+//
+//   "Two old friends embrace warmly."  -> split_words -> for each word:
+//     known to the vocabulary, or a stop word          -> kept as it is
+//     its lemma is a vocabulary word (morphy)          -> the lemma      ("hugging" -> hug)
+//     else a search of the WordNet graph from its synsets (verbs first) -> the nearest vocabulary
+//     word within max_cost, or left unknown:
+//       cost of a candidate = edges walked + 1 when the synset is not a verb's while the word has
+//       verb senses + 1 when the candidate's inflection differs from the word's ("shove" ->
+//       "shoves" costs 1); edges: synonym (same synset) 0, hypernym "@" 1 (at most one on a path),
+//       derivationally related "+", verb group "$", similar to "&" 1, hyponym "~" 2 (not after a
+//       hypernym: no siblings). Only the senses seen in WordNet's tagged corpus (at least the
+//       first) are starting points.
+//       Ties: cheapest; then the start sense (verb before noun before adjective before adverb,
+//       then WordNet's sense order, most frequent first); then the same inflection; then the
+//       word the model saw most often in training; then alphabetical order.
+//   -> PromptReading {text: "two old friends hug warmly", mappings: [embrace -> hug],
+//                     unknown: [old]}
+//
+// Proper nouns and acronyms of WordNet (capitalised: "WAVE", "He") and stop words are never
+// candidates. Deterministic: the same vocabulary, database and text give the same reading.
+// A LexicalFrontEnd is immutable after construction and safe to share across threads.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "hitmm/text/vocabulary.h"
+#include "hitmm/text/wordnet.h"
+
+namespace hitmm {
+
+struct WordMapping {
+  std::string word;  // as the tokenizer split it ("embrace")
+  std::string as;    // the vocabulary word it is read as ("hug")
+};
+
+struct PromptReading {
+  std::string text;                   // the words the model reads, joined by single spaces
+  std::vector<WordMapping> mappings;  // each mapped word once, in the order of the text
+  std::vector<std::string> unknown;   // words left unknown ([UNK]), each once, in order
+
+  bool changed() const { return !mappings.empty() || !unknown.empty(); }
+  // "\"two old friends hug warmly\" (embrace -> hug; unknown: old)"; just the quoted text when
+  // nothing was mapped or unknown.
+  std::string describe() const;
+};
+
+// The prompt read word for word (no WordNet): its words and those the vocabulary lacks.
+// InvalidArgument as tokenize_caption for a caption it refuses.
+PromptReading read_verbatim(const Vocabulary& vocabulary, const std::string& text);
+
+struct LexicalOptions {
+  int64_t max_cost = 2;  // [0, 4]; beyond it a word stays unknown
+
+  void validate() const;  // InvalidArgument naming max_cost and its range
+};
+
+class LexicalFrontEnd {
+ public:
+  // Lemmatises the vocabulary's words once (morphy), for the search's targets.
+  LexicalFrontEnd(const Vocabulary& vocabulary, std::shared_ptr<const WordNet> wordnet,
+                  const LexicalOptions& options = {});
+
+  // The prompt read as above. InvalidArgument as tokenize_caption for a caption it refuses;
+  // FormatError naming the WordNet file when a line met in the search is malformed. A mapping
+  // that would make the text longer than kMaxCaptionBytes is not applied (the word stays unknown).
+  PromptReading read(const std::string& text) const;
+
+  // The vocabulary word one word is read as: itself when known or a stop word; "" when unknown.
+  std::string map_word(const std::string& word) const;
+
+ private:
+  struct Form {
+    std::string word;        // the vocabulary word ("pushes")
+    std::string inflection;  // relative to the lemma it is filed under ("s")
+    int64_t count = 0;       // training count
+  };
+
+  std::shared_ptr<const WordNet> wordnet_;
+  LexicalOptions options_;
+  std::unordered_set<std::string> known_;
+  std::unordered_map<std::string, std::vector<Form>> forms_;  // lemma -> vocabulary words
+};
+
+}  // namespace hitmm

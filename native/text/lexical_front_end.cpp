@@ -1,0 +1,188 @@
+#include "hitmm/text/lexical_front_end.h"
+
+#include <algorithm>
+#include <tuple>
+#include <utility>
+
+#include "hitmm/motion/errors.h"
+#include "hitmm/text/caption_tokenizer.h"
+#include "stop_words.h"
+
+namespace hitmm {
+
+namespace {
+
+// A synset reached by the search: the edges' cost so far, hypernyms walked, where it started.
+struct Visit {
+  SynsetId id;
+  int64_t n_up = 0;
+  int64_t start_rank = 0;  // order of the start sense: verbs' senses first, then nouns', ...
+};
+
+// A vocabulary word the search met; compared by the tie rules of the header.
+struct Candidate {
+  int64_t cost = 0;
+  int64_t start_rank = 0;
+  int64_t inflection_change = 0;  // 0 the same, 1 a noun's number only, 2 another
+  int64_t count = 0;
+  std::string word;
+
+  bool operator<(const Candidate& o) const {
+    return std::make_tuple(cost, start_rank, inflection_change, -count, word) <
+           std::make_tuple(o.cost, o.start_rank, o.inflection_change, -o.count, o.word);
+  }
+};
+
+// Edge costs by pointer symbol; 0 for pointers the search does not follow.
+int64_t edge_cost(const std::string& symbol) {
+  if (symbol == "@" || symbol == "@i") return 1;  // hypernym (instance)
+  if (symbol == "+" || symbol == "$" || symbol == "&") return 1;
+  if (symbol == "~" || symbol == "~i") return 2;  // hyponym: a narrower word is a riskier reading
+  return 0;
+}
+bool is_hypernym(const std::string& symbol) { return symbol == "@" || symbol == "@i"; }
+bool is_hyponym(const std::string& symbol) { return symbol == "~" || symbol == "~i"; }
+
+bool is_number(const std::string& inflection) { return inflection.empty() || inflection == "s"; }
+
+bool has_capital(const std::string& word) {
+  return std::any_of(word.begin(), word.end(), [](char c) { return c >= 'A' && c <= 'Z'; });
+}
+
+}  // namespace
+
+std::string PromptReading::describe() const {
+  std::string out = "\"" + text + "\"";
+  if (!changed()) return out;
+  std::string notes;
+  for (const auto& m : mappings) notes += (notes.empty() ? "" : ", ") + m.word + " -> " + m.as;
+  if (!unknown.empty()) {
+    if (!notes.empty()) notes += "; ";
+    notes += "unknown: ";
+    for (std::size_t i = 0; i < unknown.size(); ++i) notes += (i ? ", " : "") + unknown[i];
+  }
+  return out + " (" + notes + ")";
+}
+
+PromptReading read_verbatim(const Vocabulary& vocabulary, const std::string& text) {
+  PromptReading out;
+  for (const auto& word : tokenize_caption(text)) {
+    out.text += (out.text.empty() ? "" : " ") + word;
+    if (vocabulary.id_of(word) == kUnkId &&
+        std::find(out.unknown.begin(), out.unknown.end(), word) == out.unknown.end()) {
+      out.unknown.push_back(word);
+    }
+  }
+  return out;
+}
+
+void LexicalOptions::validate() const {
+  if (max_cost < 0 || max_cost > 4) {
+    throw InvalidArgument("lexical options: max_cost = " + std::to_string(max_cost) +
+                          " is outside the allowed range [0, 4]");
+  }
+}
+
+LexicalFrontEnd::LexicalFrontEnd(const Vocabulary& vocabulary, std::shared_ptr<const WordNet> wordnet,
+                                 const LexicalOptions& options)
+    : wordnet_(std::move(wordnet)), options_(options) {
+  options_.validate();
+  if (!wordnet_) throw InvalidArgument("LexicalFrontEnd: no WordNet");
+  for (int64_t id = kNumSpecialTokens; id < vocabulary.size(); ++id) {
+    const std::string& word = vocabulary.word_of(id);
+    known_.insert(word);
+    if (text_detail::is_stop_word(word)) continue;
+    for (const auto& lemma : wordnet_->morphy(word)) {
+      auto& forms = forms_[lemma.lemma];
+      const bool filed = std::any_of(forms.begin(), forms.end(), [&](const Form& f) { return f.word == word; });
+      if (!filed) forms.push_back({word, lemma.inflection, vocabulary.count_of(id)});
+    }
+  }
+}
+
+std::string LexicalFrontEnd::map_word(const std::string& word) const {
+  if (known_.count(word) || text_detail::is_stop_word(word)) return word;
+  const auto lemmas = wordnet_->morphy(word);  // verbs first
+  for (const auto& l : lemmas) {
+    if (known_.count(l.lemma) && !text_detail::is_stop_word(l.lemma)) return l.lemma;
+  }
+  if (lemmas.empty()) return "";
+  const std::string& inflection = lemmas.front().inflection;
+  const bool has_verb = lemmas.front().pos == PartOfSpeech::verb;
+
+  // levels[c]: the synsets first reached at cost c, in the order they were reached.
+  std::vector<std::vector<Visit>> levels(static_cast<std::size_t>(options_.max_cost + 1));
+  int64_t rank = 0;
+  for (const auto& l : lemmas) {
+    const auto senses = wordnet_->senses(l.lemma, l.pos);
+    const std::size_t n_start = std::max<std::size_t>(1, static_cast<std::size_t>(senses.n_tagged));
+    const int64_t cost = has_verb && l.pos != PartOfSpeech::verb ? 1 : 0;
+    for (std::size_t k = 0; k < senses.synsets.size() && k < n_start; ++k, ++rank) {
+      if (cost <= options_.max_cost) levels[static_cast<std::size_t>(cost)].push_back({senses.synsets[k], 0, rank});
+    }
+  }
+
+  std::unordered_set<SynsetId, SynsetIdHash> seen;
+  Candidate best;
+  bool found = false;
+  for (int64_t c = 0; c <= options_.max_cost; ++c) {
+    if (found && best.cost < c) break;  // nothing reached from here on can be cheaper or tie
+    for (std::size_t i = 0; i < levels[static_cast<std::size_t>(c)].size(); ++i) {
+      const Visit visit = levels[static_cast<std::size_t>(c)][i];
+      if (!seen.insert(visit.id).second) continue;
+      const Synset synset = wordnet_->synset(visit.id);
+      for (const auto& lemma : synset.words) {
+        if (has_capital(lemma)) continue;
+        auto it = forms_.find(lemma);
+        if (it == forms_.end()) continue;
+        for (const auto& form : it->second) {
+          // A noun's number rarely changes the motion meant: "buddy" -> "friends" is no change.
+          const bool number_only = synset.id.pos == PartOfSpeech::noun && is_number(form.inflection) &&
+                                   is_number(inflection);
+          const int64_t change = form.inflection == inflection ? 0 : number_only ? 1 : 2;
+          Candidate candidate{c + (change == 2 ? 1 : 0), visit.start_rank, change, form.count, form.word};
+          if (candidate.cost > options_.max_cost) continue;
+          if (!found || candidate < best) best = candidate;
+          found = true;
+        }
+      }
+      for (const auto& pointer : synset.pointers) {
+        const int64_t step = edge_cost(pointer.symbol);
+        if (step == 0 || c + step > options_.max_cost || seen.count(pointer.target)) continue;
+        if (visit.n_up > 0 && (is_hypernym(pointer.symbol) || is_hyponym(pointer.symbol))) continue;
+        levels[static_cast<std::size_t>(c + step)].push_back(
+            {pointer.target, visit.n_up + (is_hypernym(pointer.symbol) ? 1 : 0), visit.start_rank});
+      }
+    }
+  }
+  return found ? best.word : "";
+}
+
+PromptReading LexicalFrontEnd::read(const std::string& text) const {
+  const auto words = tokenize_caption(text);
+  std::vector<std::string> read_as;
+  std::size_t n_bytes = words.size() - 1;  // the spaces
+  for (const auto& w : words) n_bytes += w.size();
+  PromptReading out;
+  for (const auto& word : words) {
+    std::string as = known_.count(word) ? word : map_word(word);
+    if (!as.empty() && as != word) {
+      if (n_bytes - word.size() + as.size() > kMaxCaptionBytes) {
+        as.clear();
+      } else {
+        n_bytes = n_bytes - word.size() + as.size();
+        const bool listed = std::any_of(out.mappings.begin(), out.mappings.end(),
+                                        [&](const WordMapping& m) { return m.word == word; });
+        if (!listed) out.mappings.push_back({word, as});
+      }
+    }
+    if (as.empty() || !known_.count(as)) {
+      if (std::find(out.unknown.begin(), out.unknown.end(), word) == out.unknown.end()) out.unknown.push_back(word);
+      as = word;
+    }
+    out.text += (out.text.empty() ? "" : " ") + as;
+  }
+  return out;
+}
+
+}  // namespace hitmm
