@@ -1,5 +1,8 @@
 // hitmm bench <benchmark>: prints figures and writes them as JSON under bench/results with the
 // machine's description. A benchmark never fails on a slow machine.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -8,7 +11,10 @@
 #include "bench_summary.h"
 #include "commands.h"
 #include "hitmm/motion/atomic_file.h"
+#include "hitmm/motion/errors.h"
 #include "hitmm/eval/generation_benchmark.h"
+#include "hitmm/sample/pipeline.h"
+#include "hitmm/text/lexical_front_end.h"
 #include "hitmm/train/training_benchmark.h"
 
 namespace hitmm::cli {
@@ -83,6 +89,76 @@ void run_generate(const GenerateBenchArgs& a) {
   std::cout << "wrote " << path << " and " << write_bench_summary(a.out) << "\n";
 }
 
+std::string num_ms(double ms) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.3f", ms);
+  return buffer;
+}
+
+struct WordNetBenchArgs {
+  std::string model;
+  int64_t repeats = 20;
+  std::string out = "bench/results";
+};
+
+// Phrasings users type that the training captions do not use (issue 22), and captions it does.
+const std::vector<std::string>& wordnet_bench_prompts() {
+  static const std::vector<std::string> prompts = {
+      "They meet and clasp right hands.", "Two old friends embrace warmly.",
+      "He gives the other person a hard shove.", "Two people stride toward each other and hug.",
+      "One person salutes and the other salutes back.", "A man and a woman chat, then he waves goodbye.",
+      "They waltz together slowly and she twirls.", "She comforts her sad friend with a gentle pat.",
+      "The first person nudges the second, who stumbles.", "One person extends the right hand and the other shakes it."};
+  return prompts;
+}
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void run_wordnet(const WordNetBenchArgs& a) {
+  if (a.repeats < 1) throw InvalidArgument("--repeats = " + std::to_string(a.repeats) + " must be >= 1");
+  const auto pipeline = Pipeline::load(a.model);
+  const std::string dir = default_wordnet_dir();
+  auto t0 = std::chrono::steady_clock::now();
+  auto wordnet = std::make_shared<const WordNet>(WordNet::load(dir));
+  const double load_ms = ms_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  const LexicalFrontEnd front_end(pipeline.model().text->vocabulary(), wordnet);
+  const double index_ms = ms_since(t0);
+  nlohmann::json prompts = nlohmann::json::array();
+  double total_ms = 0.0, worst_ms = 0.0;
+  for (const auto& text : wordnet_bench_prompts()) {
+    PromptReading reading;
+    t0 = std::chrono::steady_clock::now();
+    for (int64_t r = 0; r < a.repeats; ++r) reading = front_end.read(text);
+    const double ms = ms_since(t0) / static_cast<double>(a.repeats);
+    total_ms += ms;
+    worst_ms = std::max(worst_ms, ms);
+    std::cout << num_ms(ms) << " ms  " << text << "\n          read as " << reading.describe() << "\n";
+    prompts.push_back({{"text", text}, {"reading", reading.describe()}, {"ms", ms}});
+  }
+  const double mean_ms = total_ms / static_cast<double>(wordnet_bench_prompts().size());
+  std::cout << "WordNet " << dir << ": load " << num_ms(load_ms) << " ms, vocabulary of "
+            << pipeline.model().text->vocabulary().size() << " words lemmatised in " << num_ms(index_ms)
+            << " ms; per prompt " << num_ms(mean_ms) << " ms mean, " << num_ms(worst_ms) << " ms worst (of "
+            << a.repeats << " repeats each)\n";
+  std::filesystem::create_directories(a.out);
+  const auto path = (std::filesystem::path(a.out) / "wordnet.json").string();
+  nlohmann::json doc = {{"benchmark", "wordnet"},
+                        {"machine", nlohmann::json::parse(machine_description_json())},
+                        {"model", pipeline.model().dir},
+                        {"wordnet_dir", dir},
+                        {"load_ms", load_ms},
+                        {"vocabulary_index_ms", index_ms},
+                        {"repeats", a.repeats},
+                        {"mean_ms_per_prompt", mean_ms},
+                        {"worst_ms_per_prompt", worst_ms},
+                        {"prompts", prompts}};
+  write_file_atomic(path, doc.dump(2) + "\n");
+  std::cout << "wrote " << path << " and " << write_bench_summary(a.out) << "\n";
+}
+
 }  // namespace
 
 void add_bench_command(CLI::App& app) {
@@ -124,6 +200,13 @@ void add_bench_command(CLI::App& app) {
   gen->add_option("--repeats", g->options.repeats, "timed sentences")->capture_default_str();
   gen->add_option("--out", g->out, "folder for the JSON result")->capture_default_str();
   gen->callback([g] { run_guarded("bench generate", [&] { run_generate(*g); }); });
+
+  auto w = std::make_shared<WordNetBenchArgs>();
+  auto* wn = bench->add_subcommand("wordnet", "the WordNet front end: load time and milliseconds per prompt");
+  wn->add_option("--model", w->model, "the model whose vocabulary is read into (default: the bundled model)");
+  wn->add_option("--repeats", w->repeats, "reads of each prompt")->capture_default_str();
+  wn->add_option("--out", w->out, "folder for the JSON result")->capture_default_str();
+  wn->callback([w] { run_guarded("bench wordnet", [&] { run_wordnet(*w); }); });
 }
 
 }  // namespace hitmm::cli

@@ -1,6 +1,6 @@
 // bench/results/summary.md: one Markdown page of every benchmark result found in the results
 // folder (generate.json, train_tokenizer.json, train_tmt.json, distributed.json, blender_retarget.json,
-// eval.md), rewritten after each `hitmm bench` run and by `hitmm bench summary`.
+// wordnet.json, eval.md), rewritten after each `hitmm bench` run and by `hitmm bench summary`.
 #include "bench_summary.h"
 
 #include <cstdio>
@@ -100,6 +100,19 @@ void retarget_section(const Json& doc, std::ostringstream& md) {
   md << "\n";
 }
 
+void wordnet_section(const Json& doc, std::ostringstream& md) {
+  md << "## WordNet front end (`hitmm bench wordnet`)\n\n" << machine_line(doc) << "Database "
+     << doc.value("wordnet_dir", std::string("?")) << ": load " << num(doc.value("load_ms", 0.0), 1)
+     << " ms, the vocabulary lemmatised in " << num(doc.value("vocabulary_index_ms", 0.0), 1) << " ms; "
+     << num(doc.value("mean_ms_per_prompt", 0.0)) << " ms per prompt (mean), "
+     << num(doc.value("worst_ms_per_prompt", 0.0)) << " ms (worst).\n\n| Prompt | Read as | ms |\n|---|---|---|\n";
+  for (const auto& p : doc["prompts"]) {
+    md << "| " << p.value("text", std::string()) << " | " << p.value("reading", std::string()) << " | "
+       << num(p.value("ms", 0.0)) << " |\n";
+  }
+  md << "\n";
+}
+
 }  // namespace
 
 std::string write_bench_summary(const std::string& results_dir) {
@@ -115,6 +128,7 @@ std::string write_bench_summary(const std::string& results_dir) {
     training_section(doc, "TMT training (`hitmm bench train-tmt`)", "Sequences/s", md);
   if (read_json(dir / "distributed.json", doc)) distributed_section(doc, md);
   if (read_json(dir / "blender_retarget.json", doc)) retarget_section(doc, md);
+  if (read_json(dir / "wordnet.json", doc)) wordnet_section(doc, md);
   if (fs::exists(dir / "eval.md")) md << "## Quality (`hitmm eval`)\n\nSee [eval.md](eval.md).\n";
   const auto path = (dir / "summary.md").string();
   fs::create_directories(dir);

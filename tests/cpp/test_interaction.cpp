@@ -87,6 +87,25 @@ TEST(InteractionIo, JsonWithoutRotationsRecoversThem) {
   EXPECT_TRUE(at::equal(recovered.contacts, full.contacts));
 }
 
+TEST(InteractionIo, TheReadingIsAnOptionalStringField) {
+  auto in = sample(10);
+  EXPECT_FALSE(nlohmann::json::parse(interaction_to_json(in)).contains("reading"));  // "" is not written
+  EXPECT_EQ(interaction_from_json(interaction_to_json(in), "plain.json").reading, "");
+  in.reading = "\"two old friends hug warmly\" (embrace -> hug; unknown: old)";
+  const std::string text = interaction_to_json(in);
+  EXPECT_EQ(nlohmann::json::parse(text)["reading"], in.reading);
+  EXPECT_EQ(interaction_from_json(text, "read.json").reading, in.reading);
+  auto j = nlohmann::json::parse(text);
+  j["reading"] = 3;
+  try {
+    interaction_from_json(j.dump(), "bad_reading.json");
+    FAIL() << "expected FormatError";
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad_reading.json: \"reading\" must be a string"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(InteractionIo, BadJsonIsAFormatErrorNamingTheFile) {
   for (const std::string bad :
        {std::string("not json"), std::string(R"({"format":"other"})"),

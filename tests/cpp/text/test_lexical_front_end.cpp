@@ -1,0 +1,185 @@
+// The lexical front end against the bundled model's vocabulary and Debian's WordNet: the issue's
+// phrasings map onto the words the model was trained with; stop words and known words pass; words
+// WordNet cannot relate stay unknown; the same inputs give the same reading.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "hitmm/motion/errors.h"
+#include "hitmm/text/builtin_text_encoder.h"
+#include "hitmm/text/caption_tokenizer.h"
+#include "hitmm/text/lexical_front_end.h"
+#include "text_test_support.h"
+
+namespace hitmm {
+namespace {
+
+const Vocabulary& bundled_vocabulary() {
+  static const Vocabulary v =
+      BuiltinTextEncoder::load(std::string(HITMM_DEFAULT_MODEL_DIR) + "/text_encoder.pt").vocabulary();
+  return v;
+}
+
+// The bundled vocabulary without some of its words (as a model that never saw them).
+Vocabulary without(const std::vector<std::string>& dropped) {
+  auto j = nlohmann::json::parse(bundled_vocabulary().to_json());
+  nlohmann::json words = nlohmann::json::array(), counts = nlohmann::json::array();
+  for (std::size_t i = 0; i < j["words"].size(); ++i) {
+    if (std::find(dropped.begin(), dropped.end(), j["words"][i].get<std::string>()) != dropped.end()) continue;
+    words.push_back(j["words"][i]);
+    counts.push_back(j["counts"][i]);
+  }
+  j["words"] = words;
+  j["counts"] = counts;
+  return Vocabulary::from_json(j.dump(), "test vocabulary");
+}
+
+std::shared_ptr<const WordNet> wordnet() { return shared_wordnet(default_wordnet_dir()); }
+
+const LexicalFrontEnd& bundled() {
+  static const LexicalFrontEnd front_end(bundled_vocabulary(), wordnet());
+  return front_end;
+}
+
+std::string mapped(const PromptReading& r, const std::string& word) {
+  for (const auto& m : r.mappings) {
+    if (m.word == word) return m.as;
+  }
+  return "";
+}
+
+bool listed_unknown(const PromptReading& r, const std::string& word) {
+  return std::find(r.unknown.begin(), r.unknown.end(), word) != r.unknown.end();
+}
+
+TEST(LexicalFrontEnd, TheBundledVocabularyLacksTheIssuesWords) {
+  const auto& v = bundled_vocabulary();
+  for (const char* word : {"clasp", "shove", "stride", "push"}) EXPECT_FALSE(v.contains(word)) << word;
+  for (const char* word : {"hold", "shake", "pushes", "walk", "hug"}) EXPECT_TRUE(v.contains(word)) << word;
+}
+
+TEST(LexicalFrontEnd, ClaspRightHandsReadsAsAHandshakeWord) {
+  auto r = bundled().read("They meet and clasp right hands.");
+  const std::set<std::string> handshake = {"hold", "holds", "shake", "shakes", "grasps", "handshake"};
+  EXPECT_TRUE(handshake.count(mapped(r, "clasp"))) << r.describe();
+  EXPECT_EQ(r.mappings.size(), 1u) << r.describe();
+  EXPECT_TRUE(r.unknown.empty()) << r.describe();
+  EXPECT_EQ(r.text, "they meet and " + mapped(r, "clasp") + " right hands");
+}
+
+TEST(LexicalFrontEnd, ShoveReadsAsAPushWord) {
+  auto r = bundled().read("He gives the other person a hard shove.");
+  const std::set<std::string> push = {"pushes", "shoves"};  // the push kind's captions say both
+  EXPECT_TRUE(push.count(mapped(r, "shove"))) << r.describe();
+  auto nudge = bundled().read("she nudges him");
+  EXPECT_EQ(mapped(nudge, "nudges"), "pushes") << nudge.describe();
+}
+
+TEST(LexicalFrontEnd, StrideReadsAsWalk) {
+  auto r = bundled().read("Two people stride toward each other");
+  EXPECT_EQ(mapped(r, "stride"), "walk") << r.describe();
+  auto past = bundled().read("they strode away");
+  EXPECT_TRUE(mapped(past, "strode") == "walks" || mapped(past, "strode") == "walk") << past.describe();
+}
+
+TEST(LexicalFrontEnd, EmbraceReadsAsHugWhenTheModelLacksIt) {
+  EXPECT_TRUE(bundled_vocabulary().contains("embrace"));  // the bundled model knows it: kept
+  auto kept = bundled().read("Two old friends embrace warmly.");
+  EXPECT_EQ(mapped(kept, "embrace"), "");
+  const LexicalFrontEnd lacking(without({"embrace"}), wordnet());
+  auto r = lacking.read("Two old friends embrace warmly.");
+  EXPECT_EQ(mapped(r, "embrace"), "hug") << r.describe();
+  EXPECT_EQ(r.text, "two old friends hug warmly");
+  EXPECT_EQ(r.unknown, std::vector<std::string>{"old"});
+  EXPECT_EQ(r.describe(), "\"two old friends hug warmly\" (embrace -> hug; unknown: old)");
+}
+
+TEST(LexicalFrontEnd, LemmatisationComesFirst) {
+  auto r = bundled().read("hugging and hugged and dances and punching");
+  EXPECT_EQ(mapped(r, "hugging"), "hug");
+  EXPECT_EQ(mapped(r, "hugged"), "hug");
+  EXPECT_EQ(mapped(r, "dances"), "dance");
+  EXPECT_EQ(mapped(r, "punching"), "punch");
+}
+
+TEST(LexicalFrontEnd, KnownWordsPassUnchanged) {
+  const std::string caption = "One person extends the right hand, and the other grasps it and shakes it.";
+  auto r = bundled().read(caption);
+  EXPECT_FALSE(r.changed()) << r.describe();
+  std::string words;
+  for (const auto& w : split_words(caption)) words += (words.empty() ? "" : " ") + w;
+  EXPECT_EQ(r.text, words);
+  EXPECT_EQ(r.describe(), "\"" + words + "\"");
+}
+
+TEST(LexicalFrontEnd, StopWordsAreNeverMappedNorTargets) {
+  // "he", "she", "his" are WordNet nouns (helium, ...), "inch" has "in" as a synonym.
+  auto r = bundled().read("he and she move his arm an inch");
+  EXPECT_EQ(mapped(r, "he"), "");
+  EXPECT_EQ(mapped(r, "she"), "");
+  EXPECT_EQ(mapped(r, "his"), "");
+  EXPECT_NE(mapped(r, "inch"), "in") << r.describe();
+  EXPECT_TRUE(listed_unknown(r, "he"));
+  EXPECT_TRUE(listed_unknown(r, "his"));
+  for (const auto& m : r.mappings) EXPECT_NE(m.as, "in") << r.describe();
+  EXPECT_EQ(bundled().map_word("the"), "the");
+  EXPECT_EQ(bundled().map_word("whom"), "whom");  // a stop word the vocabulary lacks: not mapped
+}
+
+TEST(LexicalFrontEnd, UnrelatedWordsStayUnknown) {
+  auto r = bundled().read("xyzzy blorp happily quickly, old.");
+  EXPECT_TRUE(r.mappings.empty()) << r.describe();
+  EXPECT_EQ(r.unknown, (std::vector<std::string>{"xyzzy", "blorp", "happily", "quickly", "old"}));
+  EXPECT_EQ(bundled().map_word("xyzzy"), "");
+  // Each word listed once, in the order of the text.
+  auto twice = bundled().read("old clasp old clasp");
+  EXPECT_EQ(twice.unknown, std::vector<std::string>{"old"});
+  EXPECT_EQ(twice.mappings.size(), 1u);
+}
+
+TEST(LexicalFrontEnd, ACostOfZeroKeepsOnlySynonymsAndLemmas) {
+  LexicalOptions options;
+  options.max_cost = 0;
+  const LexicalFrontEnd strict(bundled_vocabulary(), wordnet(), options);
+  auto r = strict.read("they stride and nudge and hugged");
+  EXPECT_EQ(mapped(r, "hugged"), "hug");
+  EXPECT_EQ(mapped(r, "nudge"), "");  // push is its hypernym: one edge away
+  EXPECT_TRUE(listed_unknown(r, "nudge"));
+  options.max_cost = 5;
+  test::expect_error<InvalidArgument>([&] { LexicalFrontEnd(bundled_vocabulary(), wordnet(), options); },
+                                      {"max_cost", "[0, 4]"});
+}
+
+TEST(LexicalFrontEnd, TheSameInputsGiveTheSameReading) {
+  const std::vector<std::string> prompts = {"They meet and clasp right hands.", "Two old friends embrace warmly.",
+                                            "He gives the other person a hard shove.", "a man and a woman chat",
+                                            "they waltz, then one salutes the other", "she tackles him and wrestles"};
+  const LexicalFrontEnd again(bundled_vocabulary(), shared_wordnet(default_wordnet_dir()));
+  const LexicalFrontEnd fresh(bundled_vocabulary(),
+                              std::make_shared<const WordNet>(WordNet::load(default_wordnet_dir())));
+  for (const auto& p : prompts) {
+    const auto a = bundled().read(p), b = again.read(p), c = fresh.read(p);
+    EXPECT_EQ(a.describe(), b.describe());
+    EXPECT_EQ(a.describe(), c.describe());
+  }
+}
+
+TEST(LexicalFrontEnd, ReadVerbatimListsTheUnknownWords) {
+  auto r = read_verbatim(bundled_vocabulary(), "They meet and clasp right hands.");
+  EXPECT_TRUE(r.mappings.empty());
+  EXPECT_EQ(r.unknown, std::vector<std::string>{"clasp"});
+  EXPECT_EQ(r.text, "they meet and clasp right hands");
+  EXPECT_EQ(r.describe(), "\"they meet and clasp right hands\" (unknown: clasp)");
+}
+
+TEST(LexicalFrontEnd, RefusedCaptionsAreInvalidArguments) {
+  test::expect_error<InvalidArgument>([] { bundled().read(""); }, {"text"});
+  test::expect_error<InvalidArgument>([] { bundled().read("...!"); }, {"text", "no words"});
+  test::expect_error<InvalidArgument>([] { read_verbatim(bundled_vocabulary(), std::string(600, 'a')); }, {"text"});
+  test::expect_error<InvalidArgument>([] { LexicalFrontEnd(bundled_vocabulary(), nullptr); }, {"WordNet"});
+}
+
+}  // namespace
+}  // namespace hitmm
