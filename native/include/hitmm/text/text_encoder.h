@@ -1,6 +1,7 @@
 // The text layer of hitmm: a caption becomes the condition vector of the generator.
 //
-//   text -> split_words (caption_tokenizer.h) -> Vocabulary ids (vocabulary.h)
+//   text -> LexicalFrontEnd (lexical_front_end.h: words the vocabulary lacks -> its words, by WordNet)
+//        -> split_words (caption_tokenizer.h) -> Vocabulary ids (vocabulary.h)
 //        -> TokenBatch ids [B, L] (token_batch.h) -> TextEncoder -> cond [B, Dt]
 //        -> TMT [B, 2n] -> TRT [B, 2n, Q] -> RVQ decoder -> joints -> keyframes
 //
