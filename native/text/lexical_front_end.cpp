@@ -160,12 +160,11 @@ std::string LexicalFrontEnd::map_word(const std::string& word) const {
 
 PromptReading LexicalFrontEnd::read(const std::string& text) const {
   const auto words = tokenize_caption(text);
-  std::vector<std::string> read_as;
   std::size_t n_bytes = words.size() - 1;  // the spaces
   for (const auto& w : words) n_bytes += w.size();
   PromptReading out;
   for (const auto& word : words) {
-    std::string as = known_.count(word) ? word : map_word(word);
+    std::string as = map_word(word);
     if (!as.empty() && as != word) {
       if (n_bytes - word.size() + as.size() > kMaxCaptionBytes) {
         as.clear();

@@ -5,15 +5,17 @@
 //     its lemma is a vocabulary word (morphy)          -> the lemma      ("hugging" -> hug)
 //     else a search of the WordNet graph from its synsets (verbs first) -> the nearest vocabulary
 //     word within max_cost, or left unknown:
-//       cost of a candidate = edges walked + 1 when the synset is not a verb's while the word has
-//       verb senses + 1 when the candidate's inflection differs from the word's ("shove" ->
-//       "shoves" costs 1); edges: synonym (same synset) 0, hypernym "@" 1 (at most one on a path),
-//       derivationally related "+", verb group "$", similar to "&" 1, hyponym "~" 2 (not after a
-//       hypernym: no siblings). Only the senses seen in WordNet's tagged corpus (at least the
-//       first) are starting points.
-//       Ties: cheapest; then the start sense (verb before noun before adjective before adverb,
-//       then WordNet's sense order, most frequent first); then the same inflection; then the
-//       word the model saw most often in training; then alphabetical order.
+//       cost of a candidate = edges walked
+//         + 1 when the synset is not a verb's while the word has verb senses
+//         + 1 when the candidate's inflection differs from the word's ("shove" -> "shoves");
+//             a noun's number alone costs nothing ("buddy" -> "friends")
+//       edges: synonym (same synset) 0; hypernym "@" 1 (at most one on a path); derivationally
+//       related "+", verb group "$", similar to "&" 1; hyponym "~" 2 (never after a hypernym: no
+//       siblings). Only the senses seen in WordNet's tagged corpus (at least the first) start it.
+//       Ties: cheapest; then the start sense (verb, noun, adjective, adverb, each in WordNet's
+//       sense order, most frequent first); then the same inflection, a noun's other number,
+//       another inflection; then the word the model saw most often in training; then
+//       alphabetical order.
 //   -> PromptReading {text: "two old friends hug warmly", mappings: [embrace -> hug],
 //                     unknown: [old]}
 //
