@@ -11,6 +11,7 @@ set(HITMM_PUBLIC_HEADERS
   motion/interaction_io.h
   sample/pipeline.h
   sample/sampling_options.h
+  text/prompt_reading.h
 )
 foreach(header ${HITMM_PUBLIC_HEADERS})
   get_filename_component(folder ${header} DIRECTORY)

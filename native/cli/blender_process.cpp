@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "hitmm/motion/atomic_file.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/atomic_file.h"
+#include "hitmm/core/errors.h"
 
 extern char** environ;
 

@@ -10,7 +10,7 @@
 
 #include "blender_process.h"
 #include "commands.h"
-#include "hitmm/motion/errors.h"
+#include "hitmm/core/errors.h"
 #include "hitmm/motion/interaction_io.h"
 
 namespace hitmm::cli {
