@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "hitmm/core/errors.h"
-#include "text_file.h"
+#include "hitmm/core/atomic_file.h"
 
 namespace hitmm {
 
@@ -188,14 +188,14 @@ WordNet WordNet::load(const std::string& dir) {
     const std::string name = kFileNames[static_cast<std::size_t>(p)];
     Index& index = wn.index_[static_cast<std::size_t>(p)];
     index.path = prefix + "index." + name;
-    index.bytes = text_detail::read_text_file(index.path);
+    index.bytes = read_file(index.path);
     index.lines = check_index(index.path, index.bytes, kPosLetters[static_cast<std::size_t>(p)]);
     Data& data = wn.data_[static_cast<std::size_t>(p)];
     data.path = prefix + "data." + name;
-    data.bytes = text_detail::read_text_file(data.path);
+    data.bytes = read_file(data.path);
     check_data(data.path, data.bytes);
     const std::string exc = prefix + name + ".exc";
-    wn.exceptions_[static_cast<std::size_t>(p)] = parse_exceptions(exc, text_detail::read_text_file(exc));
+    wn.exceptions_[static_cast<std::size_t>(p)] = parse_exceptions(exc, read_file(exc));
   }
   return wn;
 }
