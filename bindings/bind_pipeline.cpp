@@ -50,8 +50,9 @@ void bind_pipeline(py::module_& m) {
           "generate",
           [](const Pipeline& p, const std::string& text, int64_t frames, double seconds, uint64_t seed,
              int64_t variations, int64_t iterations, double cfg_tmt, double cfg_trt, double temperature,
-             int64_t top_k, double choice_noise, const py::object& progress) {
+             int64_t top_k, double choice_noise, const py::object& progress, bool refine) {
             GenerateOptions o;
+            o.refine = refine;
             o.text = text;
             o.frames = frames;
             o.seconds = seconds;
@@ -68,13 +69,15 @@ void bind_pipeline(py::module_& m) {
           },
           py::arg("text"), py::arg("frames"), py::arg("seconds"), py::arg("seed"), py::arg("variations"),
           py::arg("iterations"), py::arg("cfg_tmt"), py::arg("cfg_trt"), py::arg("temperature"),
-          py::arg("top_k"), py::arg("choice_noise"), py::arg("progress"), "-> ([Interaction], [warning])")
+          py::arg("top_k"), py::arg("choice_noise"), py::arg("progress"), py::arg("refine") = true,
+          "-> ([Interaction], [warning]); refine: contact refinement after decoding")
       .def(
           "edit",
           [](const Pipeline& p, const Interaction& source, const std::string& text, int64_t start, int64_t end,
              const std::string& persons, uint64_t seed, int64_t iterations, double cfg_tmt, double cfg_trt,
-             double temperature, int64_t top_k, double choice_noise, const py::object& progress) {
+             double temperature, int64_t top_k, double choice_noise, const py::object& progress, bool refine) {
             EditOptions o;
+            o.refine = refine;
             o.text = text;
             o.start = start;
             o.end = end;
@@ -91,7 +94,8 @@ void bind_pipeline(py::module_& m) {
           },
           py::arg("interaction"), py::arg("text"), py::arg("start"), py::arg("end"), py::arg("persons"),
           py::arg("seed"), py::arg("iterations"), py::arg("cfg_tmt"), py::arg("cfg_trt"), py::arg("temperature"),
-          py::arg("top_k"), py::arg("choice_noise"), py::arg("progress"), "-> ([Interaction], [warning])")
+          py::arg("top_k"), py::arg("choice_noise"), py::arg("progress"), py::arg("refine") = true,
+          "-> ([Interaction], [warning]); refine: contact refinement inside the region")
       .def_property_readonly("fps", &Pipeline::fps)
       .def_property_readonly("min_frames", &Pipeline::min_frames)
       .def_property_readonly("max_frames", &Pipeline::max_frames)

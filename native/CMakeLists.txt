@@ -63,6 +63,9 @@ add_library(hitmm_sample STATIC
   sample/edit_blend.cpp
   sample/model_dir.cpp
   sample/pipeline.cpp
+  sample/contact_detection.cpp
+  sample/contact_refinement.cpp
+  sample/refine_body.cpp
   sample/random_model.cpp
 )
 target_link_libraries(hitmm_sample PUBLIC hitmm_model hitmm_motion PRIVATE nlohmann_json::nlohmann_json)
@@ -109,6 +112,7 @@ add_executable(hitmm
   cli/data_command.cpp
   cli/train_command.cpp
   cli/bench_command.cpp
+  cli/bench_contacts.cpp
   cli/bench_summary.cpp
   cli/generate_command.cpp
   cli/eval_command.cpp

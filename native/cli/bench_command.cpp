@@ -124,6 +124,7 @@ void add_bench_command(CLI::App& app) {
   gen->add_option("--repeats", g->options.repeats, "timed sentences")->capture_default_str();
   gen->add_option("--out", g->out, "folder for the JSON result")->capture_default_str();
   gen->callback([g] { run_guarded("bench generate", [&] { run_generate(*g); }); });
+  add_bench_contacts(*bench);
 }
 
 }  // namespace hitmm::cli

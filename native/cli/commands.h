@@ -23,6 +23,8 @@ void add_synth_command(CLI::App& app);
 void add_data_command(CLI::App& app);
 void add_train_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+// hitmm bench contacts (bench_contacts.cpp), added by add_bench_command.
+void add_bench_contacts(CLI::App& bench);
 void add_generate_command(CLI::App& app);
 void add_edit_command(CLI::App& app);
 void add_eval_command(CLI::App& app);

@@ -93,9 +93,12 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--model", *model, "a model folder (default: the bundled model)");
   cmd->add_option("--out", *out, "FILE.json, FILE.bvh (one per person) or FILE.npy")->required();
   add_sampling_options(*cmd, o->sampling);
-  cmd->callback([o, model, out] {
+  auto no_refine = std::make_shared<bool>(false);
+  cmd->add_flag("--no-refine", *no_refine, "leave out the contact refinement (hands closed by IK, feet locked)");
+  cmd->callback([o, model, out, no_refine] {
     run_guarded("generate", [&] {
       check_out(*out);
+      o->refine = !*no_refine;
       const auto t0 = std::chrono::steady_clock::now();
       auto pipeline = Pipeline::load(*model);
       report(pipeline.generate(*o), *out, seconds_since(t0));
@@ -119,9 +122,12 @@ void add_edit_command(CLI::App& app) {
   cmd->add_option("--model", *model, "a model folder (default: the bundled model)");
   cmd->add_option("--out", *out, "FILE.json, FILE.bvh or FILE.npy")->required();
   add_sampling_options(*cmd, o->sampling);
-  cmd->callback([o, model, in, out, persons] {
+  auto no_refine = std::make_shared<bool>(false);
+  cmd->add_flag("--no-refine", *no_refine, "leave out the contact refinement inside the region");
+  cmd->callback([o, model, in, out, persons, no_refine] {
     run_guarded("edit", [&] {
       check_out(*out);
+      o->refine = !*no_refine;
       o->persons = parse_edit_persons(*persons);
       const auto t0 = std::chrono::steady_clock::now();
       auto source = load_interaction_json(*in);

@@ -93,7 +93,7 @@ GenerationBenchmarkResult benchmark_generation(const GenerationBenchmarkOptions&
     timed_generate(pipeline, g, stages);
   }
   r.aits_seconds = since(t) / static_cast<double>(o.repeats);
-  for (const char* s : {"text", "tmt", "trt", "decode", "joints"}) r.stage_seconds.emplace_back(s, stages[s] / o.repeats);
+  for (const char* s : {"text", "tmt", "trt", "decode", "joints", "refine"}) r.stage_seconds.emplace_back(s, stages[s] / o.repeats);
 
   const auto& tmt = pipeline.model().tmt->config();
   const int64_t n = (o.frames - 1 + 3) / 4;

@@ -11,6 +11,7 @@
 #include "hitmm/motion/features.h"
 #include "hitmm/motion/root_relative.h"
 #include "hitmm/motion/skeleton.h"
+#include "hitmm/sample/contact_refinement.h"
 #include "hitmm/sample/edit_blend.h"
 #include "hitmm/sample/residual_sampler.h"
 #include "hitmm/text/caption_tokenizer.h"
@@ -158,6 +159,10 @@ GenerateResult Pipeline::generate(const GenerateOptions& o, const ProgressCallba
     result.interactions.push_back(
         Interaction::from_motion(joints, rotations, o.text, static_cast<int64_t>(o.seed), m.fps));
   }
+  if (o.refine) {
+    report(0.99, "refine");
+    for (Interaction& x : result.interactions) x = refine_contacts(x);
+  }
   report(1.0, "done");
   return result;
 }
@@ -235,6 +240,15 @@ GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
   out.text = o.text;
   out.seed = static_cast<int64_t>(o.seed);
   out.validate();
+  if (o.refine) {
+    report(0.99, "refine");
+    RefineOptions r;
+    r.first = o.start;
+    r.end = o.end;
+    r.border_frames = edit_crossfade_frames;
+    r.movable = {o.persons != EditPersons::second, o.persons != EditPersons::first};
+    out = refine_contacts(out, r);
+  }
   result.interactions.push_back(std::move(out));
   report(1.0, "done");
   return result;

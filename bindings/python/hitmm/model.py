@@ -45,16 +45,20 @@ class Model:
                  seed: int = 0, variations: int = 1, iterations: int = _SAMPLING["iterations"],
                  cfg_tmt: float = _SAMPLING["cfg_tmt"], cfg_trt: float = _SAMPLING["cfg_trt"],
                  temperature: float = _SAMPLING["temperature"], top_k: int = _SAMPLING["top_k"],
-                 choice_noise: float = _SAMPLING["choice_noise"], progress: Progress = None) -> Union["_hitmm.Interaction", List["_hitmm.Interaction"]]:
+                 choice_noise: float = _SAMPLING["choice_noise"], progress: Progress = None,
+                 refine: bool = True) -> Union["_hitmm.Interaction", List["_hitmm.Interaction"]]:
         """A two-person interaction from a sentence. Give seconds or frames (30 fps), or neither to
         let the model choose the length from the text. variations > 1 returns a list.
+        refine=False leaves out the contact refinement (hands closed by IK, planted feet locked,
+        overlapping trunks pushed apart) and returns the decoded motion as it is.
         progress(fraction, stage) may return False to cancel (raises hitmm.Cancelled).
         Bad arguments raise ValueError naming the argument and its allowed range."""
         if seconds is not None and frames is not None:
             raise ValueError("give seconds or frames, not both")
         result, notes = self._pipeline.generate(
             text, int(frames or 0), float(seconds or 0.0), int(seed), int(variations), int(iterations),
-            float(cfg_tmt), float(cfg_trt), float(temperature), int(top_k), float(choice_noise), progress)
+            float(cfg_tmt), float(cfg_trt), float(temperature), int(top_k), float(choice_noise), progress,
+            refine=bool(refine))
         for note in notes:
             warnings.warn(note, stacklevel=2)
         return result[0] if variations == 1 else result
@@ -63,13 +67,15 @@ class Model:
              persons: str = "both", seed: int = 0, iterations: int = _SAMPLING["iterations"],
              cfg_tmt: float = _SAMPLING["cfg_tmt"], cfg_trt: float = _SAMPLING["cfg_trt"],
              temperature: float = _SAMPLING["temperature"], top_k: int = _SAMPLING["top_k"],
-             choice_noise: float = _SAMPLING["choice_noise"], progress: Progress = None) -> "_hitmm.Interaction":
+             choice_noise: float = _SAMPLING["choice_noise"], progress: Progress = None,
+             refine: bool = True) -> "_hitmm.Interaction":
         """Regenerates frames [start, end) of an interaction for `text`; persons is "both",
         "first" or "second" (the other person is kept). Frames outside the region are returned
-        unchanged."""
+        unchanged. refine=False leaves out the contact refinement inside the region."""
         result, notes = self._pipeline.edit(
             interaction, text, int(start), int(end), persons, int(seed), int(iterations),
-            float(cfg_tmt), float(cfg_trt), float(temperature), int(top_k), float(choice_noise), progress)
+            float(cfg_tmt), float(cfg_trt), float(temperature), int(top_k), float(choice_noise), progress,
+            refine=bool(refine))
         for note in notes:
             warnings.warn(note, stacklevel=2)
         return result[0]

@@ -94,7 +94,7 @@ TEST(Pipeline, ProgressIsReportedAndCanCancel) {
   std::vector<std::string> order;
   for (const auto& s : stages)
     if (order.empty() || order.back() != s) order.push_back(s);
-  EXPECT_EQ(order, (std::vector<std::string>{"text", "tmt", "trt", "decode", "joints", "done"}));
+  EXPECT_EQ(order, (std::vector<std::string>{"text", "tmt", "trt", "decode", "joints", "refine", "done"}));
   EXPECT_THROW(tiny().generate(prompt(21), [](double f, const std::string&) { return f < 0.5; }), Cancelled);
 }
 

@@ -2,6 +2,7 @@
 add_executable(hitmm_sample_tests
   cpp/sample/test_samplers.cpp
   cpp/sample/test_pipeline.cpp
+  cpp/sample/test_contact_refinement.cpp
 )
 target_link_libraries(hitmm_sample_tests PRIVATE hitmm_sample GTest::gtest_main)
 target_precompile_headers(hitmm_sample_tests PRIVATE <torch/torch.h> <gtest/gtest.h>)

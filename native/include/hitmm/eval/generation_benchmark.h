@@ -1,7 +1,7 @@
 // `hitmm bench generate`: how fast text becomes an Interaction on this machine.
 //   AITS (average inference time per sentence) over `repeats` prompts of `frames` frames, split by
 //   stage (text, tmt iterations, trt, decode = RVQ decoder + placement, joints = features ->
-//   joints + rotations + contacts),
+//   joints + rotations + contacts, refine = contact refinement),
 //   cold start (load the model + first generate), peak resident memory, throughput for several
 //   variation counts, and the TMT's achieved GFLOP/s (FLOPs estimated from its config) beside a
 //   1024 x 1024 float32 matmul measured in the same run. Not a test: it prints and records.

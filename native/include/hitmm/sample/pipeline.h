@@ -9,6 +9,9 @@
 //             exactly, inside the regenerated motion is aligned to the input at the region's
 //             borders and crossfaded (smoothstep) over edit_crossfade_frames frames, so the seams
 //             are smooth.
+//   refine:   (both, unless switched off) contact_refinement.h after the joints: contacts the
+//             motion intends are closed with two-person IK, planted feet locked, overlapping
+//             trunks pushed apart; for an edit only inside the region and only the edited persons.
 //
 // Same seed and inputs -> the same interaction, bit for bit, on the same machine. A loaded
 // Pipeline is immutable: concurrent generate / edit calls are safe and give what sequential calls
@@ -31,7 +34,8 @@ constexpr int64_t edit_crossfade_frames = 8;
 constexpr int64_t max_variations = 64;
 
 // (fraction done in [0, 1], stage: "text", "length", "tmt", "trt", "decode" (RVQ decoder and
-// placement), "joints" (features -> joints, rotations, contacts), "done") -> keep going?
+// placement), "joints" (features -> joints, rotations, contacts), "refine" (contact refinement,
+// when on), "done") -> keep going?
 using ProgressCallback = std::function<bool(double, const std::string&)>;
 
 struct GenerateOptions {
@@ -41,6 +45,7 @@ struct GenerateOptions {
   uint64_t seed = 0;
   int64_t variations = 1;  // [1, max_variations]
   SamplingOptions sampling;
+  bool refine = true;      // contact refinement after decoding (contact_refinement.h)
 };
 
 enum class EditPersons { both, first, second };
@@ -54,6 +59,7 @@ struct EditOptions {
   EditPersons persons = EditPersons::both;
   uint64_t seed = 0;
   SamplingOptions sampling;
+  bool refine = true;      // contact refinement inside the region, of the edited persons
 };
 
 struct GenerateResult {
