@@ -1,6 +1,6 @@
 // hitmm bench contacts: the contact figures of a model with and without contact refinement, for
 // handshake, high five and hug prompts over seeds: the closest the right hands come (and the
-// chests, for hugs), foot sliding and trunk interpenetration (physical_metrics.h), and the time
+// chests, for hugs), foot sliding, trunk interpenetration and jitter (physical_metrics.h), and the time
 // the refinement takes. Each clip is generated once without refinement and then refined exactly as
 // the Pipeline does (refine_contacts with the default options).
 #include <algorithm>
@@ -46,18 +46,20 @@ double median(std::vector<double> v) {
 }
 
 struct Figures {
-  std::vector<double> hands, chests, slide, overlap;
+  std::vector<double> hands, chests, slide, overlap, jitter;
   void add(const Interaction& x) {
     hands.push_back(closest(x, r_wrist, r_wrist));
     chests.push_back(closest(x, spine3, spine3));
     const PhysicalMetrics m = measure_physics(x.joints, x.fps);
     slide.push_back(m.foot_slide_cm);
     overlap.push_back(m.interpenetration);
+    jitter.push_back(m.jitter);
   }
   nlohmann::json json() const {
-    return {{"right_hands_m", hands}, {"chests_m", chests}, {"foot_slide_cm", slide}, {"interpenetration", overlap},
+    return {{"right_hands_m", hands}, {"chests_m", chests}, {"foot_slide_cm", slide}, {"interpenetration", overlap}, {"jitter", jitter},
             {"right_hands_median_m", median(hands)}, {"chests_median_m", median(chests)},
-            {"foot_slide_mean_cm", mean(slide)}, {"interpenetration_mean", mean(overlap)}};
+            {"foot_slide_mean_cm", mean(slide)}, {"interpenetration_mean", mean(overlap)},
+            {"jitter_mean", mean(jitter)}};
   }
   static double mean(const std::vector<double>& v) {
     double s = 0;
@@ -73,7 +75,7 @@ void run_contacts(const ContactBenchArgs& a) {
   std::vector<double> refine_ms;
   std::cout << std::fixed << std::setprecision(3)
             << "prompt | right hands closest (m, median over seeds) raw -> refined | chests raw -> refined | "
-               "foot slide (cm/frame) raw -> refined | interpenetration raw -> refined\n";
+               "foot slide (cm/frame) raw -> refined | interpenetration raw -> refined | jitter (m/s^3) raw -> refined\n";
   for (const std::string& prompt : a.prompts) {
     Figures raw, refined;
     int64_t n_contacts = 0;
@@ -95,7 +97,8 @@ void run_contacts(const ContactBenchArgs& a) {
     std::cout << prompt << " | " << median(raw.hands) << " -> " << median(refined.hands) << " | "
               << median(raw.chests) << " -> " << median(refined.chests) << " | " << Figures::mean(raw.slide) << " -> "
               << Figures::mean(refined.slide) << " | " << Figures::mean(raw.overlap) << " -> "
-              << Figures::mean(refined.overlap) << "  (" << n_contacts << " contact windows)\n";
+              << Figures::mean(refined.overlap) << " | " << Figures::mean(raw.jitter) << " -> "
+              << Figures::mean(refined.jitter) << "  (" << n_contacts << " contact windows)\n";
     results.push_back({{"prompt", prompt}, {"raw", raw.json()}, {"refined", refined.json()}, {"contact_windows", n_contacts}});
   }
   std::cout << "refinement: " << Figures::mean(refine_ms) << " ms per clip (mean), "

@@ -59,3 +59,16 @@ def test_bad_generate_input_exits_2_naming_the_field(cli, tmp_path):
             "--out", str(tmp_path / "y.json"))
     assert r.returncode == 2 and "missing.json" in r.stderr
     assert not (tmp_path / "x.json").exists() and not (tmp_path / "y.json").exists()
+
+
+def test_no_refine_gives_the_decoded_motion(cli, tmp_path):
+    base = ["generate", "--text", "two people shake hands", "--frames", "90", "--seed", "1"]
+    r = run(cli, *base, "--no-refine", "--out", str(tmp_path / "raw.json"))
+    assert r.returncode == 0, r.stderr
+    model = hitmm.load()
+    np.testing.assert_allclose(hitmm.load_json(str(tmp_path / "raw.json")).joints,
+                               model.generate("two people shake hands", frames=90, seed=1, refine=False).joints,
+                               atol=1e-5)
+    edit = run(cli, "edit", "--in", str(tmp_path / "raw.json"), "--text", "two people hug", "--from", "20",
+               "--to", "60", "--no-refine", "--out", str(tmp_path / "e.json"))
+    assert edit.returncode == 0, edit.stderr
