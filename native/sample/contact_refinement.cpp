@@ -96,67 +96,58 @@ V3 body_goal(const Body& reacher, const Body& other, const ContactWindow& w, int
   return j + away * w.standoff;
 }
 
-// Toward each other where an arm cannot reach its goal or the chests should meet (bounded by
-// max_root_shift_m per person), smoothed over time. shift[p][t].
+// Toward each other where an arm cannot reach its goal or the chests should meet: for each window
+// the largest shortfall inside it (at most max_root_shift_m per person), times the window's weight,
+// so the shift is as smooth as the weight and stays inside the window and its ease.
 void shift_for_contacts(Body* body[2], const std::vector<ContactWindow>& windows,
-                        const std::vector<std::vector<double>>& weights, const std::vector<double>& env,
-                        const RefineOptions& o) {
+                        const std::vector<std::vector<double>>& weights, const RefineOptions& o) {
   const int64_t T = body[0]->n_frames();
   const auto share = shares(o);
   std::vector<V3> shift[2] = {std::vector<V3>(static_cast<size_t>(T)), std::vector<V3>(static_cast<size_t>(T))};
-  bool any = false;
   for (size_t i = 0; i < windows.size(); ++i) {
     const ContactWindow& w = windows[i];
     const int a = w.person_a, b = 1 - a;
     const Body &A = *body[a], &B = *body[b];
-    for (int64_t t = 0; t < T; ++t) {
-      const double wt = weights[i][t];
-      if (wt <= 0) continue;
-      double need = 0;
-      V3 dir;
+    // The shortfall (m) and the direction from a to b on the ground, on frame t.
+    auto shortfall = [&](int64_t t, V3& dir) {
       if (w.kind == ContactKind::chest_chest) {
         const V3 d = B.pos(t, spine3) - A.pos(t, spine3);
-        need = std::max(0.0, refine::norm(d) - w.standoff);
         dir = refine::flat(d);
-      } else {
-        const int sa = joint_parents[joint_parents[w.joint_a]];
-        V3 goal_a;
-        double excess_b = 0;
-        if (w.kind == ContactKind::wrist_wrist) {
-          const int sb = joint_parents[joint_parents[w.joint_b]];
-          goal_a = A.pos(t, w.joint_a) + share[a] * (B.pos(t, w.joint_b) - A.pos(t, w.joint_a));
-          excess_b = std::max(0.0, refine::norm(goal_a - B.pos(t, sb)) - kArmReach * arm_length(B, t, w.joint_b));
-          dir = refine::flat(B.pos(t, sb) - A.pos(t, sa));
-        } else {
-          goal_a = body_goal(A, B, w, t);
-          dir = refine::flat(B.pos(t, w.joint_b) - A.pos(t, sa));
-        }
-        need = std::max(0.0, refine::norm(goal_a - A.pos(t, sa)) - kArmReach * arm_length(A, t, w.joint_a)) + excess_b;
+        return std::max(0.0, refine::norm(d) - w.standoff);
       }
-      if (need <= 0) continue;
+      const int sa = joint_parents[joint_parents[w.joint_a]];
+      if (w.kind == ContactKind::wrist_body) {
+        dir = refine::flat(B.pos(t, w.joint_b) - A.pos(t, sa));
+        return std::max(0.0, refine::norm(body_goal(A, B, w, t) - A.pos(t, sa)) - kArmReach * arm_length(A, t, w.joint_a));
+      }
+      const int sb = joint_parents[joint_parents[w.joint_b]];
+      const V3 meet = A.pos(t, w.joint_a) + share[a] * (B.pos(t, w.joint_b) - A.pos(t, w.joint_a));
+      dir = refine::flat(B.pos(t, sb) - A.pos(t, sa));
+      return std::max(0.0, refine::norm(meet - A.pos(t, sa)) - kArmReach * arm_length(A, t, w.joint_a)) +
+             std::max(0.0, refine::norm(meet - B.pos(t, sb)) - kArmReach * arm_length(B, t, w.joint_b));
+    };
+    double need = 0;
+    V3 dir;
+    for (int64_t t = w.first; t <= w.last; ++t) need = std::max(need, shortfall(t, dir));
+    if (need <= 0) continue;
+    for (int64_t t = 0; t < T; ++t) {
+      if (weights[i][t] <= 0) continue;
+      shortfall(t, dir);
       const V3 u = refine::unit_or(dir, V3{});
-      shift[a][t] = shift[a][t] + u * (wt * need * share[a]);
-      shift[b][t] = shift[b][t] - u * (wt * need * share[b]);
-      any = true;
+      for (int p : {a, b}) {
+        const double amount = std::min(need * share[p], o.max_root_shift_m) * weights[i][t];
+        shift[p][t] = shift[p][t] + u * (p == a ? amount : -amount);
+      }
     }
   }
-  if (!any) return;
   for (int p = 0; p < 2; ++p) {
     if (!o.movable[p]) continue;
-    for (int pass = 0; pass < 2; ++pass) {  // two passes of a 7-frame mean
-      std::vector<V3> s = shift[p];
-      for (int64_t t = 0; t < T; ++t) {
-        V3 sum;
-        for (int64_t k = t - 3; k <= t + 3; ++k) sum = sum + s[std::clamp<int64_t>(k, 0, T - 1)];
-        shift[p][t] = sum * (1.0 / 7.0);
-      }
-    }
     for (int64_t t = 0; t < T; ++t) {
       V3 d = shift[p][t];
       const double n = refine::norm(d);
+      if (n <= 0) continue;
       if (n > o.max_root_shift_m) d = d * (o.max_root_shift_m / n);
-      d = d * env[t];
-      if (refine::norm(d) > 0) body[p]->shift(t, d);
+      body[p]->shift(t, d);
     }
   }
 }
@@ -296,7 +287,7 @@ Interaction refine_contacts(const Interaction& x, const RefineOptions& o, Refine
 
   Body b0(x.joints[0], x.rotations[0], x.offsets(0)), b1(x.joints[1], x.rotations[1], x.offsets(1));
   Body* body[2] = {&b0, &b1};
-  shift_for_contacts(body, windows, weights, env, o);
+  shift_for_contacts(body, windows, weights, o);
   const int64_t n_pushed = push_trunks_apart(body, env, o);
   int64_t n_locked = 0;
   for (int p = 0; p < 2; ++p)

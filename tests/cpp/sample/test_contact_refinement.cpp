@@ -59,7 +59,7 @@ Interaction pair(const Track& a, const Track& b) {
 
 // Person 1 faces person 0 and walks up (3 cm/frame) until the right wrists are `hold` m apart in
 // Z (frames 20-49), then walks back: the handshake approach.
-Interaction handshake(double hold, double elbow_bend = 1.3) {
+Interaction handshake(double hold, double elbow_bend = 1.6) {
   Track a = standing(0, true, elbow_bend, 0, 0);
   Track b = standing(kPi, true, elbow_bend, 0, 0);
   const auto wa = a.joints()[0][r_wrist], wb = b.joints()[0][r_wrist];  // [3]
@@ -112,9 +112,11 @@ TEST(ContactRefinement, HandsThatHoldFifteenCentimetresApartMeet) {
     EXPECT_TRUE(y.joints.select(1, t).equal(x.joints.select(1, t))) << "frame " << t;
     EXPECT_TRUE(y.rotations.select(1, t).equal(x.rotations.select(1, t))) << "frame " << t;
   }
-  // The ease: no frame-to-frame jump of a wrist larger than the approach itself.
+  // The ease: a wrist moves the approach's 3 cm/frame plus its share of the 15 cm spread over the
+  // 8-frame smoothstep (its peak rate 1.5 x 7.5 / 9 cm/frame, more along the elbow's arc), far
+  // from the 10.5 cm of closing the gap in one frame.
   auto step = (y.joints.slice(1, 1) - y.joints.slice(1, 0, -1)).select(2, r_wrist).norm(2, -1);  // [2, T-1]
-  EXPECT_LT(step.max().item<double>(), 0.04);
+  EXPECT_LT(step.max().item<double>(), 0.06);
 }
 
 TEST(ContactRefinement, ArmsThatCannotReachShiftTheRootsAtMostTenCentimetres) {
