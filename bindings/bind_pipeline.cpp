@@ -63,8 +63,9 @@ void bind_pipeline(py::module_& m) {
           "generate",
           [](const Pipeline& p, const std::string& text, int64_t frames, double seconds, uint64_t seed,
              int64_t variations, int64_t iterations, double cfg_tmt, double cfg_trt, double temperature,
-             int64_t top_k, double choice_noise, const py::object& progress, bool wordnet) {
+             int64_t top_k, double choice_noise, const py::object& progress, bool wordnet, bool refine) {
             GenerateOptions o;
+            o.refine = refine;
             o.text = text;
             o.wordnet = wordnet;
             o.frames = frames;
@@ -82,14 +83,15 @@ void bind_pipeline(py::module_& m) {
           },
           py::arg("text"), py::arg("frames"), py::arg("seconds"), py::arg("seed"), py::arg("variations"),
           py::arg("iterations"), py::arg("cfg_tmt"), py::arg("cfg_trt"), py::arg("temperature"),
-          py::arg("top_k"), py::arg("choice_noise"), py::arg("progress"), py::arg("wordnet") = true,
-          "-> ([Interaction], [warning], reading {text, mappings [(word, as)], unknown, description})")
+          py::arg("top_k"), py::arg("choice_noise"), py::arg("progress"), py::arg("wordnet") = true, py::arg("refine") = true,
+          "-> ([Interaction], [warning], reading {text, mappings [(word, as)], unknown, description}); refine: contact refinement after decoding")
       .def(
           "edit",
           [](const Pipeline& p, const Interaction& source, const std::string& text, int64_t start, int64_t end,
              const std::string& persons, uint64_t seed, int64_t iterations, double cfg_tmt, double cfg_trt,
-             double temperature, int64_t top_k, double choice_noise, const py::object& progress, bool wordnet) {
+             double temperature, int64_t top_k, double choice_noise, const py::object& progress, bool wordnet, bool refine) {
             EditOptions o;
+            o.refine = refine;
             o.text = text;
             o.wordnet = wordnet;
             o.start = start;
@@ -108,7 +110,7 @@ void bind_pipeline(py::module_& m) {
           py::arg("interaction"), py::arg("text"), py::arg("start"), py::arg("end"), py::arg("persons"),
           py::arg("seed"), py::arg("iterations"), py::arg("cfg_tmt"), py::arg("cfg_trt"), py::arg("temperature"),
           py::arg("top_k"), py::arg("choice_noise"), py::arg("progress"), py::arg("wordnet") = true,
-          "-> ([Interaction], [warning], reading)")
+          py::arg("refine") = true, "-> ([Interaction], [warning], reading); refine: contact refinement inside the region")
       .def(
           "read",
           [](const Pipeline& p, const std::string& text, bool wordnet) {

@@ -207,6 +207,7 @@ void add_bench_command(CLI::App& app) {
   wn->add_option("--repeats", w->repeats, "reads of each prompt")->capture_default_str();
   wn->add_option("--out", w->out, "folder for the JSON result")->capture_default_str();
   wn->callback([w] { run_guarded("bench wordnet", [&] { run_wordnet(*w); }); });
+  add_bench_contacts(*bench);
 }
 
 }  // namespace hitmm::cli

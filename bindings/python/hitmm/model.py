@@ -46,9 +46,11 @@ class Model:
                  cfg_tmt: float = _SAMPLING["cfg_tmt"], cfg_trt: float = _SAMPLING["cfg_trt"],
                  temperature: float = _SAMPLING["temperature"], top_k: int = _SAMPLING["top_k"],
                  choice_noise: float = _SAMPLING["choice_noise"], progress: Progress = None,
-                 wordnet: bool = True) -> Union["_hitmm.Interaction", List["_hitmm.Interaction"]]:
+                 wordnet: bool = True, refine: bool = True) -> Union["_hitmm.Interaction", List["_hitmm.Interaction"]]:
         """A two-person interaction from a sentence. Give seconds or frames (30 fps), or neither to
         let the model choose the length from the text. variations > 1 returns a list.
+        refine=False leaves out the contact refinement (hands closed by IK, planted feet locked,
+        overlapping trunks pushed apart) and returns the decoded motion as it is.
         progress(fraction, stage) may return False to cancel (raises hitmm.Cancelled).
         Words the model lacks are read through WordNet (wordnet=False: word for word); each
         interaction's `reading` says how the text was read when it changed or lacked words.
@@ -58,7 +60,7 @@ class Model:
         result, notes, _ = self._pipeline.generate(
             text, int(frames or 0), float(seconds or 0.0), int(seed), int(variations), int(iterations),
             float(cfg_tmt), float(cfg_trt), float(temperature), int(top_k), float(choice_noise), progress,
-            bool(wordnet))
+            bool(wordnet), bool(refine))
         for note in notes:
             warnings.warn(note, stacklevel=2)
         return result[0] if variations == 1 else result
@@ -68,14 +70,15 @@ class Model:
              cfg_tmt: float = _SAMPLING["cfg_tmt"], cfg_trt: float = _SAMPLING["cfg_trt"],
              temperature: float = _SAMPLING["temperature"], top_k: int = _SAMPLING["top_k"],
              choice_noise: float = _SAMPLING["choice_noise"], progress: Progress = None,
-             wordnet: bool = True) -> "_hitmm.Interaction":
+             wordnet: bool = True, refine: bool = True) -> "_hitmm.Interaction":
         """Regenerates frames [start, end) of an interaction for `text`; persons is "both",
         "first" or "second" (the other person is kept). Frames outside the region are returned
-        unchanged. wordnet as in generate."""
+        unchanged. wordnet as in generate; refine=False leaves out the contact refinement inside the
+        region."""
         result, notes, _ = self._pipeline.edit(
             interaction, text, int(start), int(end), persons, int(seed), int(iterations),
             float(cfg_tmt), float(cfg_trt), float(temperature), int(top_k), float(choice_noise), progress,
-            bool(wordnet))
+            bool(wordnet), bool(refine))
         for note in notes:
             warnings.warn(note, stacklevel=2)
         return result[0]

@@ -2,8 +2,10 @@
 //
 //   generate: text -> cond [V, Dt] -> (length estimator when no length is given) -> TMT sampler
 //             over the interleaved base layer [V, 2n] -> TRT, one pass per layer [V, 2n, Q]
-//             -> split [2V, n, Q] -> RVQ decoder -> root-relative features -> placement of
-//             person 2 -> absolute features [2, T-1, 262] -> joints -> Interaction (V of them)
+//             -> split [2V, n, Q] -> RVQ decoder -> features in the tokenizer's form ->
+//             absolute features [2, T-1, 262] in one frame (root-relative tokenizers: person 2
+//             placed by the placement estimator; anchored ones: both paths from the tokens)
+//             -> joints -> Interaction (V of them)
 //   edit:     an Interaction's tokens, the region's tokens masked (both persons, or one while the
 //             other is kept) and regenerated, decoded; outside the region the input is returned
 //             exactly, inside the regenerated motion is aligned to the input at the region's
@@ -11,6 +13,9 @@
 //             are smooth. When the text makes person 2 the one who acts ("the second person
 //             pushes the first", or any text naming no one while only person 2 is regenerated),
 //             person 2 takes the active role for the edit (edit_roles.h).
+//   refine:   (both, unless switched off) contact_refinement.h after the joints: contacts the
+//             motion intends are closed with two-person IK, planted feet locked, overlapping
+//             trunks pushed apart; for an edit only inside the region and only the edited persons.
 //
 // The text is read first (lexical_front_end.h): a word the model's vocabulary lacks is read as the
 // closest vocabulary word in WordNet ("embrace" -> hug) or left unknown; the reading is returned
@@ -41,7 +46,8 @@ constexpr int64_t edit_crossfade_frames = 8;
 constexpr int64_t max_variations = 64;
 
 // (fraction done in [0, 1], stage: "text", "length", "tmt", "trt", "decode" (RVQ decoder and
-// placement), "joints" (features -> joints, rotations, contacts), "done") -> keep going?
+// placement), "joints" (features -> joints, rotations, contacts), "refine" (contact refinement,
+// when on), "done") -> keep going?
 using ProgressCallback = std::function<bool(double, const std::string&)>;
 
 struct GenerateOptions {
@@ -52,6 +58,7 @@ struct GenerateOptions {
   int64_t variations = 1;  // [1, max_variations]
   bool wordnet = true;     // read unknown words through WordNet; false: word for word
   SamplingOptions sampling;
+  bool refine = true;      // contact refinement after decoding (contact_refinement.h)
 };
 
 enum class EditPersons { both, first, second };
@@ -66,6 +73,7 @@ struct EditOptions {
   uint64_t seed = 0;
   bool wordnet = true;     // as GenerateOptions::wordnet
   SamplingOptions sampling;
+  bool refine = true;      // contact refinement inside the region, of the edited persons
 };
 
 struct GenerateResult {
