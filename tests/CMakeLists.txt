@@ -21,6 +21,7 @@ target_precompile_headers(hitmm_tests PRIVATE <ATen/ATen.h> <gtest/gtest.h>)
 gtest_discover_tests(hitmm_tests DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "HITMM_NUM_THREADS=2")
 
+include(cpp/data/tests.cmake)
 include(cpp/synth/tests.cmake)
 include(cpp/tokenizer/tests.cmake)
 include(cpp/train/tests.cmake)

@@ -113,4 +113,16 @@ Interaction read_interhuman_clip(const std::string& root, const std::string& id)
   return out;
 }
 
+at::Tensor read_interhuman_joints(const std::string& root, const std::string& id) {
+  const auto a = read_interhuman_person(person_path(root, 0, id), false).positions;
+  const auto b = read_interhuman_person(person_path(root, 1, id), false).positions;
+  if (a.size(0) != b.size(0)) {
+    throw FormatError("clip " + id + ": person1 has " + std::to_string(a.size(0)) + " frames, person2 " +
+                      std::to_string(b.size(0)));
+  }
+  auto joints = at::stack({a, b});  // [2, T, 22, 3]
+  joints.select(-1, 1).sub_(joints.select(-1, 1).min());
+  return joints;
+}
+
 }  // namespace hitmm

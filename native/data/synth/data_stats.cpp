@@ -10,6 +10,8 @@
 #include <sstream>
 #include <thread>
 
+#include "hitmm/data/contact_specs.h"
+#include "hitmm/data/interhuman_dataset.h"
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/motion/atomic_file.h"
 #include "hitmm/motion/errors.h"
@@ -64,11 +66,6 @@ struct Accumulator {
   double handshake_max = -1;
 };
 
-struct ContactRow {
-  int joint_a, joint_b;
-  int64_t first, last;
-};
-
 at::Tensor read_positions(const std::string& root, int person, const std::string& id) {
   const auto path = (fs::path(root) / "motions_processed" / ("person" + std::to_string(person + 1)) / (id + ".npy")).string();
   at::Tensor raw = read_npy(path);
@@ -76,24 +73,6 @@ at::Tensor read_positions(const std::string& root, int person, const std::string
     throw FormatError(path + ": expected [T >= 2, >= 66] joint positions, found " + shape_string(raw));
   }
   return zup_to_yup(raw.slice(1, 0, 66).reshape({raw.size(0), n_joints, 3})).contiguous();  // [T, 22, 3]
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (!line.empty()) out.push_back(line);
-  }
-  return out;
-}
-
-std::vector<std::string> split_tabs(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, '\t')) out.push_back(cell);
-  return out;
 }
 
 }  // namespace
@@ -169,28 +148,17 @@ DataStats compute_data_stats(const std::string& root, int threads) {
   }
   const fs::path dir(root);
   if (!fs::is_directory(dir)) throw IoError(root + ": not a directory");
+  const DataKinds data_kinds = read_data_kinds(root);
   std::vector<std::pair<std::string, std::string>> clips;  // id, kind
-  if (fs::exists(dir / "kinds.tsv")) {
-    for (const auto& line : lines_of(read_file((dir / "kinds.tsv").string()))) {
-      const auto cells = split_tabs(line);
-      if (cells.size() < 2) throw FormatError((dir / "kinds.tsv").string() + ": expected id<TAB>kind, got '" + line + "'");
-      clips.emplace_back(cells[0], cells[1]);
-    }
-  } else {
-    for (const char* split : {"train.txt", "val.txt", "test.txt"}) {
-      if (!fs::exists(dir / split)) continue;
-      for (const auto& id : lines_of(read_file((dir / split).string()))) clips.emplace_back(id, "unknown");
+  for (const auto& [id, kind] : data_kinds.kind_of) clips.emplace_back(id, kind);
+  if (clips.empty()) {
+    for (const char* split : {"train", "val", "test"}) {
+      if (!fs::exists(dir / (std::string(split) + ".txt"))) continue;
+      for (const auto& id : read_split(root, split)) clips.emplace_back(id, "unknown");
     }
   }
   if (clips.empty()) throw FormatError(root + ": no clips listed (kinds.tsv or train/val/test.txt)");
-  std::map<std::string, std::vector<ContactRow>> contacts;
-  if (fs::exists(dir / "contacts.tsv")) {
-    for (const auto& line : lines_of(read_file((dir / "contacts.tsv").string()))) {
-      const auto c = split_tabs(line);
-      if (c.size() < 6) throw FormatError((dir / "contacts.tsv").string() + ": expected 6 columns, got '" + line + "'");
-      contacts[c[0]].push_back({std::stoi(c[2]), std::stoi(c[3]), std::stoll(c[4]), std::stoll(c[5])});
-    }
-  }
+  const auto& contacts = data_kinds.contacts_of;
   threads = std::max(1, std::min<int>(threads, static_cast<int>(clips.size())));
   std::vector<Accumulator> acc(threads);
   std::vector<std::exception_ptr> errors(threads);
@@ -302,6 +270,8 @@ DataStats compute_data_stats(const std::string& root, int threads) {
   out.penetration_max_cm = total.pen_max;
   out.penetration_mean_cm = total.pen_frames ? total.pen_sum / total.pen_frames : 0.0;
   out.handshake_max_cm = total.handshake_max;
+  out.contact_specs = derive_contact_specs({root});
+  out.accuracy = ground_truth_accuracy(root, out.contact_specs, threads);
   return out;
 }
 
@@ -343,6 +313,15 @@ std::string format_data_stats(const DataStats& s, const std::vector<StatsCheck>&
     << s.slide_samples << " joint-frames)\n";
   o << "ground penetration: max " << s.penetration_max_cm << " cm, mean " << s.penetration_mean_cm << " cm\n";
   if (s.handshake_max_cm >= 0) o << "handshake right-hand distance at contact: max " << s.handshake_max_cm << " cm\n";
+  if (!s.accuracy.empty()) {
+    o << "\ninteraction accuracy, the ground truth graded against itself (contact: the kind's joints within "
+         "5 cm, 10 cm trunk to trunk, at the kind's height, for half its contact duration):\n"
+      << format_accuracy(s.accuracy);
+  }
+  if (!s.contact_specs.empty()) {
+    o << "\ncontact specs (from contacts.tsv):\n";
+    for (const auto& [kind, spec] : s.contact_specs) o << "  " << kind << ": " << describe_contact_spec(spec) << "\n";
+  }
   o << "\nchecks:\n";
   for (const auto& c : checks) {
     o << "  " << (c.pass ? "PASS" : "FAIL") << "  " << c.name << ": " << c.value << " (limit " << c.limit << ")\n";

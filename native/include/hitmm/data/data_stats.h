@@ -9,6 +9,8 @@
 
 #include <ATen/core/Tensor.h>
 
+#include "hitmm/data/interaction_accuracy.h"
+
 namespace hitmm {
 
 // Physical measurements of one clip, joints [2, T, 22, 3] (metres, Y-up, floor y = 0).
@@ -48,6 +50,8 @@ struct DataStats {
   double penetration_max_cm = 0;
   double penetration_mean_cm = 0;
   double handshake_max_cm = -1;  // -1 when the dataset has no handshake contacts
+  std::map<std::string, KindContactSpec> contact_specs;  // derived from contacts.tsv
+  std::vector<KindAccuracy> accuracy;                    // the ground truth graded against itself
 };
 
 // Reads every clip listed in kinds.tsv (else in train/val/test.txt) under `root`.

@@ -32,6 +32,8 @@ void write_interhuman_clip(const std::string& root, const std::string& id,
 // Reads one clip back into an Interaction (floor moved to y = 0 over both persons); the text is the
 // first caption.
 Interaction read_interhuman_clip(const std::string& root, const std::string& id);
+// Only the joints of one clip, [2, T, 22, 3], floor moved to y = 0 as read_interhuman_clip does.
+at::Tensor read_interhuman_joints(const std::string& root, const std::string& id);
 std::vector<std::string> read_captions(const std::string& path);
 
 }  // namespace hitmm
