@@ -31,6 +31,8 @@ add_library(hitmm_data STATIC
   data/interhuman_dataset.cpp
   data/augment.cpp
   data/batches.cpp
+  data/contact_specs.cpp
+  data/interaction_accuracy.cpp
   ${HITMM_SYNTH_SOURCES}
 )
 target_link_libraries(hitmm_data PUBLIC hitmm_motion)
@@ -95,7 +97,10 @@ add_library(hitmm_eval STATIC
   eval/metrics.cpp
   eval/physical_metrics.cpp
   eval/evaluation.cpp
+  eval/evaluation_reconstruction.cpp
+  eval/evaluation_editing.cpp
   eval/evaluation_report.cpp
+  eval/contact_benchmark.cpp
   eval/generation_benchmark.cpp
 )
 target_link_libraries(hitmm_eval PUBLIC hitmm_data hitmm_sample PRIVATE nlohmann_json::nlohmann_json)

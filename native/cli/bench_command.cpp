@@ -8,6 +8,7 @@
 #include "bench_summary.h"
 #include "commands.h"
 #include "hitmm/motion/atomic_file.h"
+#include "hitmm/eval/contact_benchmark.h"
 #include "hitmm/eval/generation_benchmark.h"
 #include "hitmm/train/training_benchmark.h"
 
@@ -83,6 +84,30 @@ void run_generate(const GenerateBenchArgs& a) {
   std::cout << "wrote " << path << " and " << write_bench_summary(a.out) << "\n";
 }
 
+struct ContactBenchArgs {
+  ContactBenchmarkOptions options;
+  std::vector<std::string> texts;
+  std::string seeds = "0-9";
+  std::string out = "bench/results";
+};
+
+void run_contacts(ContactBenchArgs& a) {
+  if (!a.texts.empty()) a.options.texts = a.texts;
+  a.options.seeds = parse_seed_list(a.seeds);
+  const auto rows = benchmark_contacts(a.options);
+  std::cout << format_contact_benchmark(rows);
+  std::filesystem::create_directories(a.out);
+  const auto path = (std::filesystem::path(a.out) / "contacts.json").string();
+  nlohmann::json doc = {{"benchmark", "contacts"},
+                        {"model", a.options.model_dir},
+                        {"data", a.options.data},
+                        {"seconds", a.options.seconds},
+                        {"machine", nlohmann::json::parse(machine_description_json())},
+                        {"results", nlohmann::json::parse(contact_benchmark_json(rows))}};
+  write_file_atomic(path, doc.dump(2) + "\n");
+  std::cout << "wrote " << path << "\n";
+}
+
 }  // namespace
 
 void add_bench_command(CLI::App& app) {
@@ -124,6 +149,22 @@ void add_bench_command(CLI::App& app) {
   gen->add_option("--repeats", g->options.repeats, "timed sentences")->capture_default_str();
   gen->add_option("--out", g->out, "folder for the JSON result")->capture_default_str();
   gen->callback([g] { run_guarded("bench generate", [&] { run_generate(*g); }); });
+
+  auto c = std::make_shared<ContactBenchArgs>();
+  auto* contacts = bench->add_subcommand(
+      "contacts", "does the model make the contact its prompts name: contact rate, best-frame distance, pelvis distance");
+  contacts->add_option("--model", c->options.model_dir, "the model folder (default: the bundled model)");
+  contacts->add_option("--data", c->options.data, "data folder(s) whose contacts.tsv gives the kinds' contacts")
+      ->required();
+  contacts->add_option("--text", c->texts,
+                       "a prompt (repeatable; default: a handshake, a high five and a hug prompt)");
+  contacts->add_option("--kind", c->options.kinds,
+                       "the data kind of each --text, in order (default: the kind whose captions match best)");
+  contacts->add_option("--seeds", c->seeds, "seeds, e.g. 0-9 or 0,3,5-7")->capture_default_str();
+  contacts->add_option("--seconds", c->options.seconds, "length (default: estimated from the text)");
+  add_sampling_options(*contacts, c->options.sampling);
+  contacts->add_option("--out", c->out, "folder for contacts.json")->capture_default_str();
+  contacts->callback([c] { run_guarded("bench contacts", [&] { run_contacts(*c); }); });
 }
 
 }  // namespace hitmm::cli

@@ -2,6 +2,8 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "hitmm/eval/evaluation.h"
 
@@ -17,6 +19,23 @@ Json to_json(const PhysicalMetrics& p) {
   return Json{{"foot_slide_cm_per_frame", p.foot_slide_cm}, {"ground_penetration_cm", p.penetration_cm},
               {"interpenetration_frames", p.interpenetration}, {"jitter_m_per_s3", p.jitter},
               {"swap_rate", p.swapped}};
+}
+
+Json to_json(const KindAccuracy& k) {
+  Json j{{"kind", k.kind},
+         {"clips", k.clips},
+         {"pelvis_distance_error_cm", k.pelvis_error_cm},
+         {"facing_error_deg", k.facing_error_deg},
+         {"interpenetration", k.interpenetration},
+         {"pelvis_distance_m", k.pelvis_distance_m}};
+  if (k.contact_kind) {
+    j["contact_rate"] = k.contact_rate;
+    j["best_distance_median_cm"] = k.best_median_cm;
+    j["best_distance_p90_cm"] = k.best_p90_cm;
+    j["onset_error"] = k.onset_error;
+    j["onset_clips"] = k.onset_clips;
+  }
+  return j;
 }
 
 std::string fixed(double v, int digits = 3) {
@@ -36,6 +55,43 @@ std::string number(double v) {  // as short as it reads: 2, 2.5, 0.75
   return buffer;
 }
 
+// The kinds of the report's rows, in order, with the ground truth's clip count.
+std::vector<std::pair<std::string, int64_t>> report_kinds(const std::vector<MetricsRow>& rows, bool contact_only) {
+  std::vector<std::pair<std::string, int64_t>> out;
+  if (rows.empty()) return out;
+  for (const auto& k : rows.front().accuracy) {
+    if (!contact_only || k.contact_kind) out.emplace_back(k.kind, k.clips);
+  }
+  return out;
+}
+
+const KindAccuracy* find_kind(const MetricsRow& row, const std::string& kind) {
+  for (const auto& k : row.accuracy)
+    if (k.kind == kind) return &k;
+  return nullptr;
+}
+
+// One table: a row per kind, a column per method, `cell` formatting one kind of one method.
+template <class Cell>
+void accuracy_table(std::ostringstream& md, const std::vector<MetricsRow>& rows, bool contact_only,
+                    const std::string& title, Cell cell) {
+  const auto kinds = report_kinds(rows, contact_only);
+  if (kinds.empty()) return;
+  md << "\n| " << title;
+  for (const auto& r : rows) md << " | " << r.name;
+  md << " |\n|---";
+  for (size_t i = 0; i < rows.size(); ++i) md << "|---";
+  md << "|\n";
+  for (const auto& [kind, clips] : kinds) {
+    md << "| " << kind << " (" << clips << ")";
+    for (const auto& r : rows) {
+      const KindAccuracy* k = find_kind(r, kind);
+      md << " | " << (k ? cell(*k) : std::string("-"));
+    }
+    md << " |\n";
+  }
+}
+
 }  // namespace
 
 std::string EvaluationReport::to_json() const {
@@ -49,6 +105,9 @@ std::string EvaluationReport::to_json() const {
            {"mm_dist", hitmm::to_json(r.mm_dist)},
            {"diversity", hitmm::to_json(r.diversity)},
            {"physics", hitmm::to_json(r.physics)}};
+    Json accuracy = Json::array();
+    for (const auto& k : r.accuracy) accuracy.push_back(hitmm::to_json(k));
+    j["interaction_accuracy"] = accuracy;
     if (r.has_mmodality) j["mmodality"] = hitmm::to_json(r.mmodality);
     rows_json.push_back(j);
   }
@@ -105,6 +164,22 @@ std::string EvaluationReport::to_markdown() const {
     md << "| " << r.name << " | " << fixed(p.foot_slide_cm) << " | " << fixed(p.penetration_cm) << " | "
        << fixed(p.interpenetration) << " | " << fixed(p.jitter, 1) << " | " << fixed(p.swapped) << " |\n";
   }
+  if (!rows.empty() && !rows.front().accuracy.empty()) {
+    md << "\nInteraction accuracy per kind (clips), each motion against the data's clip: the kind's defining "
+          "contact (its joints within 5 cm, 10 cm trunk to trunk, at its height in the data, for half its contact "
+          "duration there), the onset error as a fraction of the clip; the pelvis-to-pelvis distance and the facing "
+          "against the data's over time; the fraction of frames whose trunks come within 20 cm.\n";
+  }
+  accuracy_table(md, rows, true, "Contact: rate↑ · best-frame distance median / p90 (cm)↓ · onset error↓",
+                 [](const KindAccuracy& k) {
+                   return fixed(k.contact_rate, 2) + " · " + fixed(k.best_median_cm, 1) + " / " +
+                          fixed(k.best_p90_cm, 1) + " · " + fixed(k.onset_error, 2);
+                 });
+  accuracy_table(md, rows, false, "Relation: pelvis distance error (cm)↓ · facing error (°)↓ · interpenetration↓",
+                 [](const KindAccuracy& k) {
+                   return fixed(k.pelvis_error_cm, 1) + " · " + fixed(k.facing_error_deg, 1) + " · " +
+                          fixed(k.interpenetration, 3);
+                 });
   if (!edits.empty()) {
     md << "\n| Editing (" << edits.front().clips << " clips) | Region | R Precision Top 3↑ | FID↓ | MM Dist↓ | "
           "Diversity→ | Seam jerk ratio (ground truth) |\n|---|---|---|---|---|---|---|\n";

@@ -76,18 +76,21 @@ void EvaluatorTrainOptions::validate() const {
 
 EvalClips load_eval_clips(const std::vector<std::string>& roots, const std::string& split, int64_t max_frames,
                           int64_t max_clips) {
-  const auto dataset = load_split(roots, split);
   EvalClips clips;
-  for (const auto& clip : dataset.clips()) {
-    if (max_clips >= 0 && static_cast<int64_t>(clips.size()) >= max_clips) break;
-    const int64_t t = std::min(clip.n_frames(), max_frames);
-    auto joints = clip.joints.slice(1, 0, t).contiguous(), rotations = clip.rotations.slice(1, 0, t).contiguous();
-    clips.ids.push_back(clip.id);
-    clips.captions.push_back(clip.captions.front());
-    clips.frames.push_back(t);
-    clips.features.push_back(evaluator_features(joints, rotations));
-    clips.joints.push_back(joints);
-    clips.rotations.push_back(rotations);
+  for (const auto& root : roots) {
+    const auto dataset = load_split({root}, split);
+    for (const auto& clip : dataset.clips()) {
+      if (max_clips >= 0 && static_cast<int64_t>(clips.size()) >= max_clips) break;
+      const int64_t t = std::min(clip.n_frames(), max_frames);
+      auto joints = clip.joints.slice(1, 0, t).contiguous(), rotations = clip.rotations.slice(1, 0, t).contiguous();
+      clips.ids.push_back(clip.id);
+      clips.roots.push_back(root);
+      clips.captions.push_back(clip.captions.front());
+      clips.frames.push_back(t);
+      clips.features.push_back(evaluator_features(joints, rotations));
+      clips.joints.push_back(joints);
+      clips.rotations.push_back(rotations);
+    }
   }
   if (clips.size() == 0) throw InvalidArgument("the " + split + " split of the data has no clips");
   return clips;

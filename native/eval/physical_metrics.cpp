@@ -5,22 +5,13 @@
 #include <numeric>
 
 #include "hitmm/data/data_stats.h"
+#include "hitmm/data/interaction_accuracy.h"
 #include "hitmm/motion/errors.h"
 #include "hitmm/motion/tensor_checks.h"
 
 namespace hitmm {
 
 namespace {
-
-const std::vector<int64_t> trunk_joints{0, 3, 6, 9, 12, 15};
-
-// Fraction of frames whose closest trunk-joint pair is nearer than trunk_contact_m.
-double trunk_overlap(const at::Tensor& joints) {
-  auto index = torch::tensor(trunk_joints);
-  auto a = joints[0].index_select(1, index), b = joints[1].index_select(1, index);  // [T, 6, 3]
-  auto closest = torch::cdist(a, b).flatten(1).amin(1);                              // [T]
-  return (closest < trunk_contact_m).to(torch::kDouble).mean().item<double>();
-}
 
 double jitter(const at::Tensor& joints, double fps) {
   auto d = joints.diff(1, 1).diff(1, 1).diff(1, 1);  // [2, T-3, 22, 3]
@@ -52,7 +43,7 @@ PhysicalMetrics measure_physics(const at::Tensor& joints, double fps) {
                       static_cast<double>(clip.slide_cm.size());
   }
   m.penetration_cm = clip.penetration_mean_cm;
-  m.interpenetration = trunk_overlap(j);
+  m.interpenetration = trunk_overlap_fraction(j, trunk_contact_m);
   m.jitter = jitter(j, fps);
   m.swapped = swapped(j);
   return m;

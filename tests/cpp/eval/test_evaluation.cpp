@@ -11,6 +11,7 @@
 #include "hitmm/eval/evaluation.h"
 #include "hitmm/eval/evaluator_trainer.h"
 #include "hitmm/motion/errors.h"
+#include "../data/accuracy_test_support.h"
 #include "../sample/tiny_model.h"
 #include "../test_errors.h"
 
@@ -95,6 +96,53 @@ TEST(Evaluation, ReportsGroundTruthAndModelRowsWithIntervals) {
   EXPECT_EQ(json["rows"][0]["name"], "Ground Truth");
   EXPECT_TRUE(json["rows"][4].contains("mmodality"));
   EXPECT_EQ(json["editing"].size(), 3u);
+
+  // Interaction accuracy: the same kinds in every row; the ground truth graded against itself,
+  // the generated row over every clip of every repetition.
+  int64_t graded = 0, generated = 0;
+  double generated_error = 0;
+  for (const auto& k : report.rows[0].accuracy) {
+    graded += k.clips;
+    EXPECT_DOUBLE_EQ(k.pelvis_error_cm, 0.0) << k.kind;
+    EXPECT_DOUBLE_EQ(k.facing_error_deg, 0.0) << k.kind;
+  }
+  EXPECT_EQ(graded, report.clips);
+  for (const auto& row : report.rows) ASSERT_EQ(row.accuracy.size(), report.rows[0].accuracy.size()) << row.name;
+  for (const auto& k : report.rows[4].accuracy) {
+    generated += k.clips;
+    generated_error += k.pelvis_error_cm;
+  }
+  EXPECT_EQ(generated, report.clips * report.repetitions);
+  EXPECT_GT(generated_error, 0.0);  // a random model does not keep the data's distance
+  EXPECT_NE(md.find("| Relation: pelvis distance error (cm)↓ · facing error (°)↓ · interpenetration↓ | Ground Truth |"),
+            std::string::npos);
+  EXPECT_EQ(json["rows"][4]["interaction_accuracy"].size(), report.rows[4].accuracy.size());
+}
+
+TEST(Evaluation, GradesTheDefiningContactOfContactKinds) {
+  auto o = small_evaluation();
+  o.data = {test::handshake_folder()};
+  o.batch_size = 3;
+  o.repetitions = 1;
+  o.mm_texts = 0;
+  o.edit_clips = 0;
+  const auto report = evaluate(o);
+  ASSERT_EQ(report.rows[0].accuracy.size(), 2u);
+  const auto& truth = report.rows[0].accuracy[0];
+  EXPECT_EQ(truth.kind, "handshake");
+  ASSERT_TRUE(truth.contact_kind);
+  EXPECT_DOUBLE_EQ(truth.contact_rate, 1.0);
+  EXPECT_NEAR(truth.best_median_cm, 0.0, 1e-3);
+  EXPECT_FALSE(report.rows[0].accuracy[1].contact_kind);  // the wave
+  for (const auto& row : report.rows) {
+    EXPECT_TRUE(row.accuracy[0].contact_kind) << row.name;
+    EXPECT_GE(row.accuracy[0].contact_rate, 0.0);
+    EXPECT_LE(row.accuracy[0].contact_rate, 1.0);
+  }
+  // A random model's hands do not meet where the data's do.
+  EXPECT_GT(report.rows[4].accuracy[0].best_median_cm, 5.0);
+  const auto md = report.to_markdown();
+  EXPECT_NE(md.find("| handshake (3) | 1.00 · 0.0 / 0.0 · 0.00 |"), std::string::npos) << md;
 }
 
 TEST(Evaluation, SameSeedSameFigures) {

@@ -20,12 +20,16 @@
 //     the mean jerk of the frames whose jerk window straddles a region border, divided by the mean
 //     jerk inside the region (about 1 when a seam is as smooth as the motion around it), beside
 //     the same ratio of the ground truth.
+//   Interaction accuracy (hitmm/data/interaction_accuracy.h): every row's motions against the
+//     data's clip, per kind (kinds.tsv of each data folder), the contact kinds' specs derived
+//     from the data folders' contacts.tsv; the ground truth is graded against itself.
 #pragma once
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "hitmm/data/interaction_accuracy.h"
 #include "hitmm/eval/metrics.h"
 #include "hitmm/eval/physical_metrics.h"
 #include "hitmm/sample/mask_sampler.h"
@@ -59,6 +63,7 @@ struct MetricsRow {
   bool has_mmodality = false;
   MeanCi mmodality;
   PhysicalMetrics physics;          // mean over clips (and repetitions)
+  std::vector<KindAccuracy> accuracy;  // per kind, over clips (and repetitions); against the data's clip
 };
 
 struct EditRow {

@@ -46,6 +46,7 @@ EvaluatorTrainResult train_evaluator(const EvaluatorTrainOptions& options);
 // the first caption of each clip.
 struct EvalClips {
   std::vector<std::string> ids;
+  std::vector<std::string> roots;      // the data folder of each clip
   std::vector<std::string> captions;
   std::vector<int64_t> frames;         // frames of each clip as used (<= max_frames)
   std::vector<at::Tensor> joints;      // [2, T, 22, 3] each

@@ -4,6 +4,7 @@
 //   penetration_cm      mean over frames and persons of how far the lowest joint is below y = 0
 //   interpenetration    fraction of frames on which the two trunks (pelvis, spine1-3, neck, head)
 //                       come closer than trunk_contact_m, i.e. the bodies pass into each other
+//                       (trunk_overlap_fraction, interaction_accuracy.h)
 //   jitter              mean magnitude of the third difference of joint positions (m/s^3)
 //   swapped             1 when, on some frame, each person is nearer the other's starting place
 //                       than their own (the two persons trade places), else 0
@@ -13,9 +14,11 @@
 
 #include <ATen/core/Tensor.h>
 
+#include "hitmm/data/interaction_accuracy.h"
+
 namespace hitmm {
 
-constexpr double trunk_contact_m = 0.2;
+constexpr double trunk_contact_m = trunk_overlap_m;
 
 struct PhysicalMetrics {
   double foot_slide_cm = 0.0;
