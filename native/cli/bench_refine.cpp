@@ -104,8 +104,8 @@ void run_contacts(const ContactBenchArgs& a) {
   std::cout << "refinement: " << Figures::mean(refine_ms) << " ms per clip (mean), "
             << *std::max_element(refine_ms.begin(), refine_ms.end()) << " ms at most\n";
   std::filesystem::create_directories(a.out);
-  const auto path = (std::filesystem::path(a.out) / "contacts.json").string();
-  nlohmann::json doc = {{"benchmark", "contacts"},
+  const auto path = (std::filesystem::path(a.out) / "refine.json").string();
+  nlohmann::json doc = {{"benchmark", "refine"},
                         {"machine", nlohmann::json::parse(machine_description_json())},
                         {"model", pipeline.model().dir},
                         {"seconds", a.seconds},
@@ -118,15 +118,15 @@ void run_contacts(const ContactBenchArgs& a) {
 
 }  // namespace
 
-void add_bench_contacts(CLI::App& bench) {
+void add_bench_refine(CLI::App& bench) {
   auto a = std::make_shared<ContactBenchArgs>();
-  auto* cmd = bench.add_subcommand("contacts", "contact distances and foot sliding with and without refinement");
+  auto* cmd = bench.add_subcommand("refine", "the contact refinement stage: contact distances, foot sliding and jitter with and without it");
   cmd->add_option("--model", a->model, "a model folder (default: the bundled model)");
   cmd->add_option("--prompt", a->prompts, "prompts (repeatable)")->capture_default_str();
   cmd->add_option("--seeds", a->seeds, "seeds 0 .. N-1")->capture_default_str();
   cmd->add_option("--seconds", a->seconds, "length of each clip")->capture_default_str();
-  cmd->add_option("--out", a->out, "folder for contacts.json")->capture_default_str();
-  cmd->callback([a] { run_guarded("bench contacts", [&] { run_contacts(*a); }); });
+  cmd->add_option("--out", a->out, "folder for refine.json")->capture_default_str();
+  cmd->callback([a] { run_guarded("bench refine", [&] { run_contacts(*a); }); });
 }
 
 }  // namespace hitmm::cli
