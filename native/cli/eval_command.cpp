@@ -17,7 +17,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--model", o->model_dir, "the model folder (default: the bundled model)");
   cmd->add_option("--evaluator", o->evaluator, "the evaluator file (default: <model>/evaluator.ckpt)");
   cmd->add_option("--data", o->data, "InterHuman-format folder(s) whose split is graded")->required();
-  cmd->add_option("--split", o->split, "train, val, test or all")->capture_default_str();
+  cmd->add_option("--split", o->split, "train, val, test, test_phrasing (the test clips with held-out captions) or all")->capture_default_str();
   cmd->add_option("--batch", o->batch_size, "R-precision batch size (32 for small test sets, 96 as on InterHuman)")
       ->capture_default_str();
   cmd->add_option("--repetitions", o->repetitions, "repetitions each figure is the mean of")->capture_default_str();

@@ -53,11 +53,15 @@ ClipData read_clip(const DatasetOptions& options, const std::string& id) {
   clip.joints = at::stack({a.positions, b.positions});     // [2, T, 22, 3]
   clip.joints.select(-1, 1).sub_(clip.joints.select(-1, 1).min());
   clip.rotations = at::stack({a.rotations, b.rotations});  // [2, T, 22, 4]
-  clip.captions = read_captions((fs::path(options.root) / "annots" / (id + ".txt")).string());
+  clip.captions = read_captions((fs::path(options.root) / captions_folder(options.split) / (id + ".txt")).string());
   return clip;
 }
 
 }  // namespace
+
+std::string captions_folder(const std::string& split) {
+  return split == "test_phrasing" ? "annots_phrasing" : "annots";
+}
 
 std::vector<std::string> read_split(const std::string& root, const std::string& split) {
   if (split == "all") {
@@ -68,8 +72,8 @@ std::vector<std::string> read_split(const std::string& root, const std::string& 
     }
     return ids;
   }
-  if (split != "train" && split != "val" && split != "test") {
-    throw InvalidArgument("split '" + split + "' is not allowed: use train, val, test or all");
+  if (split != "train" && split != "val" && split != "test" && split != "test_phrasing") {
+    throw InvalidArgument("split '" + split + "' is not allowed: use train, val, test, test_phrasing or all");
   }
   return read_id_list((fs::path(root) / (split + ".txt")).string());
 }

@@ -4,12 +4,22 @@ set(HITMM_SYNTH_SOURCES
   data/synth/synth_body.cpp
   data/synth/synth_gait.cpp
   data/synth/synth_scene.cpp
+  data/synth/synth_retime.cpp
   data/synth/synth_kinds_common.cpp
   data/synth/synth_kinds_greetings.cpp
   data/synth/synth_kinds_fight.cpp
   data/synth/synth_kinds_social.cpp
+  data/synth/synth_kinds_talk.cpp
+  data/synth/synth_kinds_walk.cpp
+  data/synth/synth_kinds_partner.cpp
+  data/synth/synth_kinds_play.cpp
   data/synth/synth_captions.cpp
+  data/synth/synth_captions_greetings.cpp
+  data/synth/synth_captions_rough.cpp
+  data/synth/synth_captions_social.cpp
+  data/synth/synth_captions_together.cpp
   data/synth/synth.cpp
   data/synth/synth_dataset.cpp
   data/synth/data_stats.cpp
+  data/synth/modifier_bench.cpp
 )

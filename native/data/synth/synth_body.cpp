@@ -107,7 +107,7 @@ void realise(Person& p) {
       ankle[f].push_back(a);
       pitch[f].push_back(lift.pitch.at(t));
     }
-    const double bend = p.bend.at(t);
+    const double bend = p.bend.at(t) + p.lean;
     const double sway = p.sway_amp * std::sin(2 * kPi * 0.11 * t / kFps + p.sway_phase);
     pelvis_xz[t] = p.root[t] + fwd * (p.shift_fwd.at(t) - 0.10 * b.scale * bend) +
                    left * (p.shift_lat.at(t) + sway);
@@ -135,7 +135,7 @@ void realise(Person& p) {
   const V3 z_axis{0, 0, 1};
   for (int t = 0; t < T; ++t) {
     Pose& J = p.joints[t];
-    const double bend = p.bend.at(t), roll = p.side.at(t), twist = p.twist.at(t);
+    const double bend = p.bend.at(t) + p.lean, roll = p.side.at(t), twist = p.twist.at(t);
     const double breath = std::sin(2 * kPi * p.breath_rate * t / kFps + p.breath_phase);
     std::array<Quat, 22> G;
     J[pelvis] = {pelvis_xz[t].x, y[t], pelvis_xz[t].z};
@@ -159,7 +159,7 @@ void realise(Person& p) {
       look_pitch = std::max(-0.5, std::min(0.5, -std::atan2(dir.y, norm(flat(dir))))) -
                    0.5 * std::asin(std::max(-1.0, std::min(1.0, -chest_fwd.y)));
     }
-    G[neck] = G[spine3] * ypr(lw * look_yaw + p.neck_yaw.at(t), 0.6 * lw * look_pitch + p.neck_pitch.at(t), 0);
+    G[neck] = G[spine3] * ypr(lw * look_yaw + p.neck_yaw.at(t), 0.6 * lw * look_pitch + p.neck_pitch.at(t) + p.head_down, 0);
     J[head] = J[neck] + rotate(G[neck], off[head]);
     // Arms.
     const V3 fwd = yaw_forward(p.yaw[t]);

@@ -87,6 +87,8 @@ struct Person {
   Curve shift_fwd{0.0}, shift_lat{0.0};  // pelvis moved relative to the feet, metres
   Curve neck_pitch{0.0}, neck_yaw{0.0};
   Curve look_w{0.6};   // how much the head turns toward look_at
+  double lean = 0;       // constant trunk pitch added to bend (an emotion's posture), radians
+  double head_down = 0;  // constant neck pitch added to neck_pitch, radians
   std::function<V3(int)> look_at;
   Curve arm_swing_gain{0.45};
   std::array<Arm, 2> arms;

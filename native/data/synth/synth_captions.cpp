@@ -1,228 +1,199 @@
 #include "synth_captions.h"
 
 #include <algorithm>
-#include <functional>
+#include <cctype>
+
+#include "synth_caption_tables.h"
 
 namespace hitmm::synth {
 
 namespace {
 
-using Template = std::function<std::string(Rng&)>;
+// How one caption names the two persons (see the slots in synth_caption_tables.h).
+struct Cast {
+  const char *A, *B, *A2, *B2, *Ao, *Bo, *Ap, *Bp, *AB, *PB, *PA, *Bs;
+};
+
+const std::vector<Cast>& training_casts() {
+  static const std::vector<Cast> casts = {
+      {"one person", "the other", "the first", "the other", "the first", "the other", "the first person's",
+       "the other's", "two people", "one person", "the other", "the other"},
+      {"the first person", "the second person", "the first", "the second", "the first", "the second",
+       "the first person's", "the second person's", "two people", "the second person", "the first", "the second person"},
+      {"a man", "a woman", "he", "she", "him", "her", "his", "her", "a man and a woman", "a woman", "a man", "a woman"},
+      {"a woman", "a man", "she", "he", "her", "him", "her", "his", "a woman and a man", "a man", "a woman", "a man"},
+      {"one friend", "the other", "the first friend", "the other friend", "the first friend", "the other friend",
+       "the first friend's", "the other friend's", "two friends", "one friend", "the other", "the other"},
+      {"one colleague", "another", "the first colleague", "the other colleague", "the first colleague",
+       "the other colleague", "the first colleague's", "the other colleague's", "two colleagues", "one colleague",
+       "another", "another"},
+      {"someone", "another person", "the first", "the other person", "the first", "the other person",
+       "the first person's", "the other person's", "two people", "someone", "another person", "another person"},
+      {"he", "her", "he", "she", "him", "her", "his", "her", "they", "she", "him", "she"},
+      {"she", "him", "she", "he", "her", "him", "her", "his", "they", "he", "her", "he"},
+  };
+  return casts;
+}
+
+const std::vector<Cast>& heldout_casts() {
+  static const std::vector<Cast> casts = {
+      {"a boy", "a girl", "the boy", "the girl", "the boy", "the girl", "the boy's", "the girl's",
+       "a boy and a girl", "a girl", "a boy", "a girl"},
+      {"a girl", "a boy", "the girl", "the boy", "the girl", "the boy", "the girl's", "the boy's",
+       "a girl and a boy", "a boy", "a girl", "a boy"},
+      {"one stranger", "another stranger", "the first stranger", "the other stranger", "the first stranger",
+       "the other stranger", "the first stranger's", "the other stranger's", "two strangers", "one stranger",
+       "another stranger", "another stranger"},
+      {"a gentleman", "a lady", "the gentleman", "the lady", "the gentleman", "the lady", "the gentleman's",
+       "the lady's", "a gentleman and a lady", "a lady", "a gentleman", "a lady"},
+      {"one partner", "the other partner", "the first partner", "the other partner", "the first partner",
+       "the other partner", "the first partner's", "the other partner's", "two partners", "one partner",
+       "the other partner", "the other partner"},
+  };
+  return casts;
+}
+
+struct Manners {
+  std::vector<std::string> slow, quick, angry, happy, shy, once, twice, thrice, four, far, close;
+};
+
+const Manners& training_manners() {
+  static const Manners m = {{"slowly", "very slowly", "at a slow pace"},
+                            {"quickly", "fast", "in a hurry"},
+                            {"angrily", "in anger"},
+                            {"happily", "cheerfully", "joyfully"},
+                            {"shyly", "timidly"},
+                            {"", "once"},
+                            {"twice"},
+                            {"three times"},
+                            {"four times"},
+                            {"from far away", "from a distance"},
+                            {"from close by", "from a step away"}};
+  return m;
+}
+
+const Manners& heldout_manners() {
+  static const Manners m = {{"unhurriedly", "sluggishly"},
+                            {"rapidly", "swiftly", "hastily"},
+                            {"irately", "crossly"},
+                            {"gleefully", "merrily"},
+                            {"bashfully", "sheepishly"},
+                            {"", "a single time"},
+                            {"two times", "a couple of times"},
+                            {"thrice", "three separate times"},
+                            {"four separate times"},
+                            {"from afar", "from across the room"},
+                            {"at close range", "nearby"}};
+  return m;
+}
 
 std::string side(int s) { return s == kLeft ? "left" : "right"; }
 
-std::vector<Template> handshake(const ClipFacts& f) {
-  const bool walked = f.approach;
-  return {
-      [](Rng& r) { return pick(r, {"One person", "A person"}) + " " + pick(r, {"extends", "holds out", "offers"}) +
-                          " the right hand and the other " + pick(r, {"shakes it", "takes it and shakes it"}) + "."; },
-      [](Rng& r) { return "Two people " + pick(r, {"greet each other with a handshake", "shake hands", "exchange a handshake"}) + "."; },
-      [](Rng& r) { return "The first person " + pick(r, {"reaches out", "offers"}) + " the right hand, and the second " +
-                          pick(r, {"grasps it", "takes it", "shakes it"}) + "."; },
-      [](Rng& r) { return "Two people shake right hands " + pick(r, {"briefly", "warmly", "firmly", "politely"}) + "."; },
-      [walked](Rng& r) {
-        return walked ? pick(r, {"Someone", "A person"}) + " " + pick(r, {"walks up to", "approaches"}) +
-                            " another person and they shake hands."
-                      : "Two people standing face to face shake hands " + pick(r, {"for a moment", "and let go"}) + ".";
-      },
-      [](Rng&) { return std::string("One person offers a handshake, and the other accepts it after a moment."); },
-  };
+std::string with_space(const std::string& word) { return word.empty() ? word : " " + word; }
+
+std::string pick_from(Rng& rng, const std::vector<std::string>& options) {
+  return options.empty() ? std::string() : options[rng() % options.size()];
 }
 
-std::vector<Template> hug(const ClipFacts& f) {
-  const bool walked = f.approach;
-  return {
-      [](Rng& r) { return "Two people " + pick(r, {"hug each other", "embrace", "give each other a hug"}) + "."; },
-      [](Rng& r) { return "One person opens " + pick(r, {"the", "both"}) + " arms and the other " +
-                          pick(r, {"joins the hug", "hugs back", "returns the hug"}) + "."; },
-      [](Rng& r) { return "The first person wraps both arms around the second, who " + pick(r, {"hugs back", "returns the embrace"}) + "."; },
-      [](Rng& r) { return "Two people embrace " + pick(r, {"warmly", "tightly", "gently"}) + pick(r, {" and sway a little", "", " for a while"}) + "."; },
-      [walked](Rng& r) {
-        return walked ? pick(r, {"One person", "Someone"}) + " walks up to the other and they hug."
-                      : "Two friends standing close " + pick(r, {"share a hug", "hug"}) + ".";
-      },
-  };
+// The manner slot: the emotion, else the speed, else the amplitude, in this phrasing's words.
+std::string manner(const ClipFacts& f, const CaptionSet& set, const Manners& m, bool heldout, Rng& rng) {
+  if (f.emotion == kAngry) return pick_from(rng, m.angry);
+  if (f.emotion == kHappy) return pick_from(rng, m.happy);
+  if (f.emotion == kShy) return pick_from(rng, m.shy);
+  if (f.speed < 0) return pick_from(rng, m.slow);
+  if (f.speed > 0) return pick_from(rng, m.quick);
+  if (f.amplitude > 0) return pick_from(rng, heldout ? set.big_heldout : set.big);
+  if (f.amplitude < 0) return pick_from(rng, heldout ? set.small_heldout : set.small);
+  return "";
 }
 
-std::vector<Template> wave(const ClipFacts& f) {
-  const std::string a = side(f.hand), b = side(f.other_hand);
-  return {
-      [a](Rng& r) { return "One person waves with the " + a + " hand, and the other " + pick(r, {"waves back", "waves in return"}) + "."; },
-      [a, b](Rng& r) { return "The first person " + pick(r, {"raises the " + a + " hand and waves", "waves the " + a + " hand"}) +
-                              ", and the second waves back with the " + b + " hand."; },
-      [a](Rng& r) { return "Two people wave at each other" + pick(r, {"; the first uses the ", ", the first one with the "}) + a + " hand."; },
-      [a](Rng& r) { return "A person greets another " + pick(r, {"from a distance ", ""}) + "by waving the " + a +
-                           " hand, and the other waves " + pick(r, {"in return", "back"}) + "."; },
-      [a](Rng& r) { return "Someone waves the " + a + " hand at a person, who " + pick(r, {"notices and waves back", "waves back"}) + "."; },
-  };
+std::string times(const ClipFacts& f, const Manners& m, Rng& rng) {
+  switch (f.repeats) {
+    case 1: return pick_from(rng, m.once);
+    case 2: return pick_from(rng, m.twice);
+    case 3: return pick_from(rng, m.thrice);
+    case 4: return pick_from(rng, m.four);
+    default: return "";
+  }
 }
 
-std::vector<Template> high_five(const ClipFacts& f) {
-  const std::string a = side(f.hand), b = side(f.other_hand);
-  const std::string both = f.hand == f.other_hand ? "their " + a + " hands" : "the first using the " + a + " hand and the second the " + b;
-  return {
-      [a](Rng& r) { return "One person raises the " + a + " hand and the other " + pick(r, {"gives a high five", "high-fives it", "slaps it"}) + "."; },
-      [both](Rng& r) { return "Two people give each other a high five " + pick(r, {"with ", "using "}) + both + "."; },
-      [a](Rng& r) { return "The first person holds up the " + a + " hand, and the second " + pick(r, {"slaps it", "high-fives it"}) + "."; },
-      [a](Rng& r) { return "Two people " + pick(r, {"high-five", "clap hands high"}) + ", the first with the " + a + " hand."; },
-      [a](Rng& r) { return "A person lifts the " + a + " palm and another person " + pick(r, {"high-fives it", "claps it"}) + "."; },
-  };
+// Chooses one alternative of every [a|b|c].
+std::string expand_choices(const std::string& t, Rng& rng) {
+  std::string out;
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (t[i] != '[') {
+      out += t[i];
+      continue;
+    }
+    const size_t close = t.find(']', i);
+    std::vector<std::string> options(1);
+    for (size_t j = i + 1; j < close; ++j) {
+      if (t[j] == '|') options.emplace_back();
+      else options.back() += t[j];
+    }
+    out += options[rng() % options.size()];
+    i = close;
+  }
+  return out;
 }
 
-std::vector<Template> fist_bump(const ClipFacts& f) {
-  const std::string a = side(f.hand), b = side(f.other_hand);
-  return {
-      [a](Rng& r) { return "One person holds out the " + a + " fist and the other " + pick(r, {"bumps it", "bumps it with a fist"}) + "."; },
-      [a](Rng& r) { return "Two people bump fists" + pick(r, {"; the first uses the ", ", the first with the "}) + a + " hand."; },
-      [a, b](Rng&) { return "The first person extends the " + a + " fist, and the second bumps it with the " + b + " fist."; },
-      [a](Rng& r) { return "Two people greet each other with a fist bump, the first " + pick(r, {"using", "with"}) + " the " + a + " hand."; },
-      [a](Rng& r) { return "Someone offers a fist bump with the " + a + " hand, and the other person " + pick(r, {"returns it", "answers it"}) + "."; },
-  };
+void replace_all(std::string& s, const std::string& from, const std::string& to) {
+  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
 }
 
-std::vector<Template> bow(const ClipFacts& f) {
-  const std::string hands = f.variant == 1 ? " with hands clasped in front" : "";
-  return {
-      [](Rng& r) { return "Two people bow to each other" + pick(r, {"", " politely", " respectfully"}) + "."; },
-      [](Rng& r) { return "One person bows, and the other " + pick(r, {"bows back", "returns the bow"}) + "."; },
-      [](Rng& r) { return "The first person bows " + pick(r, {"deeply", "politely", "slowly"}) + ", and the second returns the bow."; },
-      [hands](Rng& r) { return "Two people standing face to face bow " + pick(r, {"politely", "respectfully"}) + hands + "."; },
-      [](Rng& r) { return "A person bends forward in a bow, and the other person " + pick(r, {"answers with a bow", "bows as well"}) + "."; },
+std::string render(const std::string& tmpl, const ClipFacts& f, const CaptionSet& set, bool heldout, Rng& rng) {
+  const Cast& c = pick(rng, heldout ? heldout_casts() : training_casts());
+  const Manners& m = heldout ? heldout_manners() : training_manners();
+  std::string s = expand_choices(tmpl, rng);
+  const std::pair<const char*, std::string> slots[] = {
+      {"{AB}", c.AB}, {"{Bs}", c.Bs}, {"{A2}", c.A2}, {"{B2}", c.B2}, {"{Ao}", c.Ao}, {"{Bo}", c.Bo}, {"{Ap}", c.Ap},
+      {"{Bp}", c.Bp}, {"{PB}", c.PB}, {"{PA}", c.PA}, {"{A}", c.A},   {"{B}", c.B},
+      {"{hand}", f.hand >= 0 ? side(f.hand) : "right"}, {"{ohand}", f.other_hand >= 0 ? side(f.other_hand) : "right"},
+      {"{leg}", f.leg >= 0 ? side(f.leg) : "right"}, {"{dir}", f.turn > 0 ? "counterclockwise" : "clockwise"},
+      {"{pdir}", f.turn > 0 ? "left" : "right"}, {"{how}", with_space(manner(f, set, m, heldout, rng))},
+      {"{times}", with_space(times(f, m, rng))},
+      {"{dist}", with_space(f.distance > 0 ? pick_from(rng, m.far) : f.distance < 0 ? pick_from(rng, m.close) : "")},
   };
+  for (const auto& [slot, text] : slots) replace_all(s, slot, text);
+  replace_all(s, "  ", " ");
+  replace_all(s, " ,", ",");
+  replace_all(s, " .", ".");
+  replace_all(s, " ;", ";");
+  replace_all(s, " :", ":");
+  if (!s.empty()) s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
+  return s;
 }
 
-std::vector<Template> push(const ClipFacts& f) {
-  const std::string how = f.variant == 1 ? " with the " + side(f.hand) + " hand" : " with both hands";
-  return {
-      [how](Rng& r) { return "One person pushes the other" + how + ", and the other " + pick(r, {"staggers backward", "stumbles back"}) + "."; },
-      [how](Rng& r) { return "The first person " + pick(r, {"shoves", "pushes"}) + " the second" + how + ", and the second stumbles back."; },
-      [how](Rng& r) { return "Someone pushes another person in the chest" + how + " and the person " + pick(r, {"steps back to keep balance", "staggers back"}) + "."; },
-      [how](Rng& r) { return "Two people face each other; one pushes the other away" + how + pick(r, {".", " and the other stumbles."}); },
-      [how](Rng& r) { return "One person " + pick(r, {"suddenly", "hard"}) + " pushes the other" + how + ", making them stagger back."; },
-  };
+CaptionSet caption_set(const ClipFacts& f) {
+  CaptionSet set;
+  if (greeting_captions(f, set) || rough_captions(f, set) || social_captions(f, set) || together_captions(f, set)) {
+    return set;
+  }
+  return set;
 }
 
-std::vector<Template> punch(const ClipFacts& f) {
-  const std::string a = side(f.hand);
-  static const char* const react[] = {"blocks it with a raised arm", "leans back to avoid it", "leans aside to avoid it",
-                                      "ducks under it"};
-  const std::string how = react[f.variant];
-  const std::string short_how = f.variant == 0 ? "blocks" : "dodges";
-  return {
-      [a, short_how](Rng&) { return "One person throws a punch with the " + a + " hand, and the other " + short_how + " it."; },
-      [a, how](Rng& r) { return "The first person punches at the second with the " + a + " fist, and the second " + how + pick(r, {".", " in time."}); },
-      [a, short_how](Rng& r) { return "Someone swings a " + a + " punch at another person, who " + short_how + " the " + pick(r, {"blow", "hit"}) + "."; },
-      [a, short_how](Rng& r) { return "Two people " + pick(r, {"spar", "fight"}) + ": one punches with the " + a + " hand and the other " + short_how + " it."; },
-      [a, how](Rng&) { return "A person attacks with a " + a + " punch, and the other person " + how + "."; },
+// Three distinct captions from the templates, those that can say the clip's modifiers first.
+std::vector<std::string> three_captions(const ClipFacts& f, Rng& rng, bool heldout) {
+  const CaptionSet set = caption_set(f);
+  const std::vector<std::string>& pool = heldout ? set.heldout : set.train;
+  std::vector<size_t> order(pool.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  for (size_t i = order.size() - 1; i > 0; --i) std::swap(order[i], order[rng() % (i + 1)]);
+  const bool has_manner = f.emotion != kCalm || f.speed != 0 || f.amplitude != 0;
+  auto says = [&](size_t i) {
+    const std::string& t = pool[i];
+    return (has_manner && t.find("{how}") != std::string::npos) + (f.repeats > 1 && t.find("{times}") != std::string::npos) +
+           (f.distance != 0 && t.find("{dist}") != std::string::npos);
   };
-}
-
-std::vector<Template> kick(const ClipFacts& f) {
-  const std::string l = side(f.leg);
-  return {
-      [l](Rng& r) { return "One person kicks with the " + l + " leg, and the other " + pick(r, {"steps back", "backs away"}) + "."; },
-      [l](Rng& r) { return "The first person kicks at the second with the " + l + " foot, and the second " + pick(r, {"backs away", "retreats"}) + "."; },
-      [l](Rng&) { return "Someone throws a " + l + " kick at another person, who retreats to avoid it."; },
-      [l](Rng& r) { return "Two people face each other; one kicks " + pick(r, {"with the ", "forward with the "}) + l + " leg and the other moves back."; },
-      [l](Rng&) { return "A person lifts the " + l + " leg and kicks forward, and the other person steps backward."; },
-  };
-}
-
-std::vector<Template> pull(const ClipFacts& f) {
-  const std::string a = side(f.hand);
-  return {
-      [a](Rng& r) { return "One person takes the other's hand with the " + a + " hand and " + pick(r, {"pulls them along", "pulls them forward"}) + "."; },
-      [a](Rng& r) { return "The first person grabs the second by the hand with the " + a + " hand and pulls, and the second " + pick(r, {"follows", "is dragged along"}) + "."; },
-      [a](Rng&) { return "Someone holds another person's hand in the " + a + " hand and drags them forward while walking backward."; },
-      [a](Rng&) { return "Two people hold hands; the first pulls the second with the " + a + " hand."; },
-      [a](Rng& r) { return "A person pulls the other by the hand using the " + a + " hand, and the other " + pick(r, {"reluctantly follows", "follows"}) + "."; },
-  };
-}
-
-std::vector<Template> walk_toward(const ClipFacts& f) {
-  const std::string nod = f.variant == 1 ? " and nod" : "";
-  return {
-      [nod](Rng&) { return "Two people walk toward each other and stop face to face" + nod + "."; },
-      [](Rng& r) { return "One person walks toward the other, who also " + pick(r, {"approaches", "walks closer"}) + ", and they stop facing each other."; },
-      [](Rng&) { return std::string("The first person walks forward, the second walks toward the first, and they meet face to face."); },
-      [nod](Rng& r) { return "Two people approach each other and stop " + pick(r, {"close together", "in front of each other"}) + nod + "."; },
-      [](Rng& r) { return "Two people walk up to each other and " + pick(r, {"come to a stop", "stop"}) + "."; },
-  };
-}
-
-std::vector<Template> give(const ClipFacts& f) {
-  const std::string a = side(f.hand), b = side(f.other_hand);
-  return {
-      [a](Rng& r) { return "One person hands " + pick(r, {"an object", "something", "an item"}) + " to the other with the " + a + " hand."; },
-      [a](Rng& r) { return "The first person holds out something in the " + a + " hand, and the second " + pick(r, {"takes it", "receives it"}) + "."; },
-      [a, b](Rng& r) { return "Someone gives " + pick(r, {"an item", "an object"}) + " to another person using the " + a + " hand, and the person takes it with the " + b + " hand."; },
-      [a](Rng&) { return "Two people exchange an object: the first hands it over with the " + a + " hand and the second receives it."; },
-      [a](Rng& r) { return "A person passes something to the other with the " + a + " hand, and the other " + pick(r, {"accepts it", "takes it"}) + "."; },
-  };
-}
-
-std::vector<Template> dance(const ClipFacts& f) {
-  const std::string dir = f.turn > 0 ? "counterclockwise" : "clockwise";
-  return {
-      [dir](Rng&) { return "Two people hold hands and turn around together " + dir + "."; },
-      [dir](Rng& r) { return "One person takes both hands of the other and they dance, " + pick(r, {"turning ", "circling "}) + dir + "."; },
-      [dir](Rng&) { return "The first person and the second hold both hands and spin " + dir + " in a dance."; },
-      [dir](Rng& r) { return "Two people dance holding hands, " + pick(r, {"circling ", "going round "}) + dir + "."; },
-      [dir](Rng&) { return "Holding each other's hands, two people turn in a circle " + dir + "."; },
-  };
-}
-
-std::vector<Template> chase(const ClipFacts& f) {
-  const std::string turn = f.variant == 1 ? "turns and " : "";
-  return {
-      [](Rng& r) { return "One person " + pick(r, {"runs after", "chases"}) + " the other."; },
-      [](Rng& r) { return "The first person chases the second, who " + pick(r, {"runs away", "flees"}) + "."; },
-      [turn](Rng&) { return "Someone chases another person, who " + turn + "runs off."; },
-      [](Rng&) { return std::string("Two people run: one chases and the other runs away."); },
-      [turn](Rng& r) { return "A person runs toward another person, who " + turn + pick(r, {"runs off to escape", "flees"}) + "."; },
-  };
-}
-
-std::vector<Template> pat_shoulder(const ClipFacts& f) {
-  const std::string a = side(f.hand);
-  return {
-      [a](Rng& r) { return "One person pats the other on the shoulder with the " + a + " hand " + pick(r, {"to comfort them", "to console them"}) + "."; },
-      [a](Rng&) { return "The first person puts the " + a + " hand on the second's shoulder and pats it, and the second looks up."; },
-      [a](Rng&) { return "Someone comforts a sad person by patting their shoulder with the " + a + " hand."; },
-      [a](Rng& r) { return "Two people stand close; one " + pick(r, {"gently ", ""}) + "pats the other's shoulder with the " + a + " hand."; },
-      [a](Rng&) { return "A person consoles the other, tapping the other's shoulder with the " + a + " hand."; },
-  };
-}
-
-std::vector<Template> point(const ClipFacts& f) {
-  const std::string a = side(f.hand), dir = f.turn > 0 ? "left" : "right";
-  return {
-      [a, dir](Rng& r) { return "One person points to the " + dir + " with the " + a + " hand, and the other " + pick(r, {"turns to look", "looks there"}) + "."; },
-      [a](Rng& r) { return "The first person points " + pick(r, {"somewhere", "into the distance"}) + " with the " + a + " hand, and the second looks in that direction."; },
-      [a, dir](Rng&) { return "Someone raises the " + a + " arm and points to the " + dir + ", and the other person turns to see."; },
-      [a](Rng&) { return "Two people stand facing each other; one points with the " + a + " hand and the other looks where it points."; },
-      [a, dir](Rng&) { return "A person points off to the " + dir + " using the " + a + " hand, and the other follows the gesture."; },
-  };
-}
-
-std::vector<Template> templates(const ClipFacts& f) {
-  const std::string& k = f.kind;
-  if (k == "handshake") return handshake(f);
-  if (k == "hug") return hug(f);
-  if (k == "wave") return wave(f);
-  if (k == "high_five") return high_five(f);
-  if (k == "fist_bump") return fist_bump(f);
-  if (k == "bow") return bow(f);
-  if (k == "push") return push(f);
-  if (k == "punch") return punch(f);
-  if (k == "kick") return kick(f);
-  if (k == "pull") return pull(f);
-  if (k == "walk_toward") return walk_toward(f);
-  if (k == "give") return give(f);
-  if (k == "dance") return dance(f);
-  if (k == "chase") return chase(f);
-  if (k == "pat_shoulder") return pat_shoulder(f);
-  return point(f);
+  std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return says(x) > says(y); });
+  std::vector<std::string> out;
+  for (int round = 0; round < 4 && out.size() < 3; ++round) {
+    for (size_t i = 0; i < order.size() && out.size() < 3; ++i) {
+      std::string c = render(pool[order[i]], f, set, heldout, rng);
+      if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -230,21 +201,87 @@ std::vector<Template> templates(const ClipFacts& f) {
 std::string side_word(const ClipFacts& f) {
   if (f.kind == "kick") return side(f.leg);
   if (f.kind == "push") return f.variant == 1 ? side(f.hand) : "";
-  if (f.kind == "handshake") return "";
+  if (f.kind == "handshake" || f.kind == "salute") return "";
   return f.hand >= 0 ? side(f.hand) : "";
 }
 
-std::vector<std::string> make_captions(const ClipFacts& facts, Rng& rng) {
-  std::vector<Template> pool = templates(facts);
-  std::vector<size_t> order(pool.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  for (size_t i = order.size() - 1; i > 0; --i) std::swap(order[i], order[rng() % (i + 1)]);
-  std::vector<std::string> out;
-  for (size_t i = 0; i < order.size() && out.size() < 3; ++i) {
-    std::string c = pool[order[i]](rng);
-    if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+std::vector<std::string> make_captions(const ClipFacts& facts, Rng& rng) { return three_captions(facts, rng, false); }
+
+std::vector<std::string> make_heldout_captions(const ClipFacts& facts, Rng& rng) {
+  return three_captions(facts, rng, true);
+}
+
+namespace {
+
+bool says_any(const std::string& text, const std::vector<std::string>& phrases) {
+  for (const auto& p : phrases) {
+    if (p.empty()) continue;
+    for (size_t at = text.find(p); at != std::string::npos; at = text.find(p, at + 1)) {
+      const bool start = at == 0 || !std::isalpha(static_cast<unsigned char>(text[at - 1]));
+      const size_t e = at + p.size();
+      const bool end = e >= text.size() || !std::isalpha(static_cast<unsigned char>(text[e]));
+      if (start && end) return true;
+    }
   }
+  return false;
+}
+
+std::vector<std::string> both(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  std::vector<std::string> out = a;
+  out.insert(out.end(), b.begin(), b.end());
   return out;
+}
+
+}  // namespace
+
+MannerSaid manner_said(const std::string& kind, const std::string& caption) {
+  std::string text;
+  for (char c : caption) text += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const Manners& t = training_manners();
+  const Manners& h = heldout_manners();
+  ClipFacts f;
+  f.kind = kind;
+  const CaptionSet set = caption_set(f);
+  MannerSaid m;
+  if (says_any(text, both(t.slow, h.slow))) m.speed = -1;
+  if (says_any(text, both(t.quick, h.quick))) m.speed = 1;
+  if (says_any(text, both(set.big, set.big_heldout))) m.amplitude = 1;
+  if (says_any(text, both(set.small, set.small_heldout))) m.amplitude = -1;
+  if (says_any(text, both(t.angry, h.angry))) m.emotion = kAngry;
+  if (says_any(text, both(t.happy, h.happy))) m.emotion = kHappy;
+  if (says_any(text, both(t.shy, h.shy))) m.emotion = kShy;
+  if (says_any(text, both(t.once, h.once))) m.repeats = 1;
+  if (says_any(text, both(t.twice, h.twice))) m.repeats = 2;
+  if (says_any(text, both(t.thrice, h.thrice))) m.repeats = 3;
+  if (says_any(text, both(t.four, h.four))) m.repeats = 4;
+  if (says_any(text, both(t.far, h.far))) m.distance = 1;
+  if (says_any(text, both(t.close, h.close))) m.distance = -1;
+  return m;
+}
+
+const std::vector<std::string>& heldout_phrases() {
+  static const std::vector<std::string> phrases = {
+      // subjects
+      "boy", "girl", "stranger", "strangers", "gentleman", "lady", "partner", "partners",
+      // manners, repetitions, distances
+      "unhurriedly", "sluggishly", "rapidly", "swiftly", "hastily", "irately", "crossly", "gleefully", "merrily",
+      "bashfully", "sheepishly", "a single time", "two times", "a couple of times", "thrice", "separate times",
+      "from afar", "from across the room", "at close range", "nearby", "vigorously", "limply", "large", "tiny",
+      "profoundly", "barely", "forcefully", "softly", "powerfully", "weakly", "broad", "subtle", "heavily",
+      // verbs and nouns
+      "clasp", "clasped", "grips", "gripping", "embrace", "embraces", "embraced", "squeezes", "flaps", "signals",
+      "hello", "smack", "smacks", "knock", "knocks", "knocked", "knuckles", "waist", "incline", "inclines",
+      "unison", "simultaneously", "military", "leap", "leaping", "hops", "rejoice", "shove", "shoves", "shoved",
+      "totters", "reels", "jabs", "jabbed", "strikes", "striking", "evades", "lashes", "lash", "withdraws",
+      "brawl", "retaliates", "parries", "scuffle", "bicker", "squabbles", "gesticulating", "furiously", "dispute",
+      "heated", "tugs", "tugged", "hauls", "yanks", "balks", "crash", "pursues", "pursuit", "bolts", "sprint",
+      "dashes", "scampers", "stride", "advances", "advance", "halt", "presents", "presented", "delivers",
+      "parcel", "gift", "revolve", "whirl", "strokes", "stroked", "indicates", "glances", "glance over",
+      "discuss", "converses", "converse", "soothes", "soothed", "reassures", "assists", "hoists", "hoisted",
+      "patty-cake", "rhythmically", "stroll", "strolls", "interlocked", "interlocks", "alongside", "escorts",
+      "escorted", "ushers", "glide", "glides", "gliding", "pirouette", "cross paths", "crosses paths",
+  };
+  return phrases;
 }
 
 }  // namespace hitmm::synth

@@ -46,9 +46,19 @@ SynthSummary write_synth_dataset(const std::string& root, const SynthOptions& op
   check_options(options);
   const auto started = std::chrono::steady_clock::now();
   std::error_code ec;
-  std::filesystem::create_directories(root, ec);
+  std::filesystem::create_directories(std::filesystem::path(root) / "annots_phrasing", ec);
   if (ec) throw IoError(root + ": cannot create the output directory (" + ec.message() + ")");
   const int64_t n = options.clips;
+  // Splits: a seeded shuffle of the ids, 85 / 5 / 10 %.
+  std::vector<int64_t> ids(n);
+  for (int64_t i = 0; i < n; ++i) ids[i] = i;
+  synth::Rng rng(synth::splitmix64(options.seed ^ 0x5B117D47A5ULL));
+  for (int64_t i = n - 1; i > 0; --i) std::swap(ids[i], ids[rng() % static_cast<uint64_t>(i + 1)]);
+  const int64_t n_val = n * 5 / 100, n_test = n * 10 / 100, n_train = n - n_val - n_test;
+  std::vector<char> is_test(n, 0);
+  for (int64_t k = n_train + n_val; k < n; ++k) is_test[ids[k]] = 1;
+  namespace fs = std::filesystem;
+  const fs::path dir(root);
   std::vector<std::string> kinds(n), contacts(n);
   std::vector<int64_t> frames(n, 0);
   std::atomic<int64_t> next{0};
@@ -61,6 +71,11 @@ SynthSummary write_synth_dataset(const std::string& root, const SynthOptions& op
         SynthClip clip = synth_clip(kind, options.seed, i);
         const std::string id = clip_id(i);
         write_interhuman_clip(root, id, clip.interaction, clip.captions);
+        if (is_test[i]) {
+          std::string text;
+          for (const auto& c : clip.heldout_captions) text += c + "\n";
+          write_file_atomic((dir / "annots_phrasing" / (id + ".txt")).string(), text);
+        }
         kinds[i] = id + "\t" + kind + "\n";
         for (const SynthContact& c : clip.contacts) {
           contacts[i] += id + "\t" + kind + "\t" + std::to_string(c.joint_a) + "\t" + std::to_string(c.joint_b) +
@@ -80,12 +95,6 @@ SynthSummary write_synth_dataset(const std::string& root, const SynthOptions& op
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
 
-  // Splits: a seeded shuffle of the ids, 85 / 5 / 10 %.
-  std::vector<int64_t> ids(n);
-  for (int64_t i = 0; i < n; ++i) ids[i] = i;
-  synth::Rng rng(synth::splitmix64(options.seed ^ 0x5B117D47A5ULL));
-  for (int64_t i = n - 1; i > 0; --i) std::swap(ids[i], ids[rng() % static_cast<uint64_t>(i + 1)]);
-  const int64_t n_val = n * 5 / 100, n_test = n * 10 / 100, n_train = n - n_val - n_test;
   auto list = [&](int64_t from, int64_t to) {
     std::vector<int64_t> part(ids.begin() + from, ids.begin() + to);
     std::sort(part.begin(), part.end());
@@ -93,11 +102,10 @@ SynthSummary write_synth_dataset(const std::string& root, const SynthOptions& op
     for (int64_t i : part) text += clip_id(i) + "\n";
     return text;
   };
-  namespace fs = std::filesystem;
-  const fs::path dir(root);
   write_file_atomic((dir / "train.txt").string(), list(0, n_train));
   write_file_atomic((dir / "val.txt").string(), list(n_train, n_train + n_val));
   write_file_atomic((dir / "test.txt").string(), list(n_train + n_val, n));
+  write_file_atomic((dir / "test_phrasing.txt").string(), list(n_train + n_val, n));
   write_file_atomic((dir / "ignore_list.txt").string(), "");
   std::string kinds_text, contacts_text;
   for (int64_t i = 0; i < n; ++i) {

@@ -42,6 +42,18 @@ void look_toward(Person& p, const Person& other, V3 target, double t0, double t1
 // The smallest distance between the two roots over the planned motion (plans copies).
 double min_root_distance(const Scene& s, int frames);
 
+inline int wrist_joint(int side) { return side == kLeft ? 20 : 21; }
+inline int elbow_joint(int side) { return side == kLeft ? 18 : 19; }
+inline int shoulder_joint(int side) { return side == kLeft ? 16 : 17; }
+inline V3 stance_centre(const Person& p) { return (p.stance[0] + p.stance[1]) * 0.5; }
+// Places b beside a (both facing +Z): on a's left when `side` is kLeft, `gap` between the roots.
+void side_by_side(Scene& s, int side, double gap);
+// A vertical jump from frame t0 (dip, take-off, flight, landing); returns the frame it settles.
+double jump(Person& p, double t0, double height);
+// A punch of `side` from `att` at `def`'s head from frame tp, stopping short when `blocked`;
+// returns the frame the fist is back.
+double strike(Person& att, const Person& def, int side, double tp, bool blocked, Rng& r);
+
 void kind_handshake(Scene& s);
 void kind_hug(Scene& s);
 void kind_wave(Scene& s);
@@ -58,5 +70,22 @@ void kind_dance(Scene& s);
 void kind_chase(Scene& s);
 void kind_pat_shoulder(Scene& s);
 void kind_point(Scene& s);
+void kind_converse(Scene& s);
+void kind_quarrel(Scene& s);
+void kind_comfort(Scene& s);
+void kind_arm_in_arm(Scene& s);
+void kind_side_by_side(Scene& s);
+void kind_pull_elbow(Scene& s);
+void kind_lead_by_hand(Scene& s);
+void kind_waltz(Scene& s);
+void kind_help_up(Scene& s);
+void kind_bow_together(Scene& s);
+void kind_salute(Scene& s);
+void kind_pat_a_cake(Scene& s);
+void kind_fight(Scene& s);
+void kind_bump(Scene& s);
+void kind_pass_by(Scene& s);
+void kind_celebrate(Scene& s);
+void kind_tag(Scene& s);
 
 }  // namespace hitmm::synth

@@ -47,3 +47,46 @@ double min_root_distance(const Scene& s, int frames) {
 }
 
 }  // namespace hitmm::synth
+
+namespace hitmm::synth {
+
+void side_by_side(Scene& s, int side, double gap) {
+  const double yaw = uniform(s.rng, -0.2, 0.2);
+  s.a.place({0, 0, 0}, yaw);
+  s.b.place(yaw_left(yaw) * (side_sign(side) * gap) + yaw_forward(yaw) * uniform(s.rng, -0.05, 0.05), yaw);
+}
+
+double jump(Person& p, double t0, double height) {
+  const double dip = t0 + 8, take = dip + 5, top = take + 7, land = top + 7, settle = land + 10;
+  const double s = p.body.scale;
+  p.crouch.move(t0, dip, 0.1 * s);
+  p.crouch.move(dip, take, 0.0);
+  p.crouch.move(take, top, -height);
+  p.crouch.move(top, land, 0.0);
+  p.crouch.move(land, land + 4, 0.07 * s);
+  p.crouch.move(land + 4, settle, 0.0);
+  for (FootLift& f : p.feet) {
+    f.out = Curve(p.body.stance_half_width);
+    f.w.move(take - 3, take, 1.0);
+    f.up.move(take - 1, top, height);
+    f.up.move(top, land, 0.0);
+    f.w.move(land, land + 2, 0.0);
+  }
+  p.bend.pulse(t0, dip, dip + 2, take, 0.25);
+  return settle;
+}
+
+double strike(Person& att, const Person& def, int side, double tp, bool blocked, Rng& r) {
+  const double hit = tp + uniform(r, 5, 8), back = hit + uniform(r, 3, 6);
+  const V3 aim = head_point(def, 0) - V3{0, 0.05, 0};
+  const V3 from = normalized(flat(att.root_at(0) - aim));
+  const double stop = (blocked ? 0.16 : 0.0) * def.body.scale;
+  Arm& fist = att.arms[side];
+  fist.world = [aim, from, stop](int) { return aim + from * stop; };
+  grab(fist, tp, hit);
+  let_go(fist, back, back + uniform(r, 8, 12));
+  att.twist.pulse(tp - 2, hit, back, back + 12, side_sign(side) * -uniform(r, 0.25, 0.4));
+  return back + 12;
+}
+
+}  // namespace hitmm::synth

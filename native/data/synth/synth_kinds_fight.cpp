@@ -11,6 +11,7 @@ void kind_push(Scene& s) {
   s.facts.hand = s.facts.variant == 1 ? (chance(r, 0.7) ? kRight : kLeft) : -1;
   const double d = uniform(r, 0.5, 0.6) * 0.5 * (s.a.body.scale + s.b.body.scale);
   const bool far = chance(r, 0.5);
+  s.facts.distance = far ? 1 : -1;
   s.face_to_face(d + (far ? uniform(r, 0.8, 2.0) : 0.0), far ? 0.25 : 0.1);
   const double stand = s.approach(uniform(r, 8, 20), d);
   const double ta = stand + uniform(r, 0, 8), ready = ta + uniform(r, 8, 12);
@@ -31,9 +32,9 @@ void kind_push(Scene& s) {
     let_go(arm, impact + 3, impact + uniform(r, 12, 18));
     arm_to(arm, impact + 6, impact + 26, rest_pose(arm));
   }
-  s.a.bend.pulse(ready - 4, impact, impact + 4, impact + 22, uniform(r, 0.18, 0.26));
+  s.a.bend.pulse(ready - 4, impact, impact + 4, impact + 22, s.amp(0.14, 0.3));
   // b: the push throws the trunk back and the arms out, then quick steps back to catch balance.
-  const double back = uniform(r, 0.45, 0.9);
+  const double back = s.amp(0.35, 1.0);
   const V3 cb = (s.b.stance[0] + s.b.stance[1]) * 0.5;
   Gait g = Gait::shuffle(r);
   g.step = uniform(r, 0.28, 0.36);
@@ -56,6 +57,7 @@ void kind_punch(Scene& s) {
   s.facts.variant = chance(r, 0.5) ? 0 : 1 + uniform_int(r, 0, 2);  // 0 block; 1 lean back, 2 aside, 3 duck
   const double d = uniform(r, 0.62, 0.72) * 0.5 * (s.a.body.scale + s.b.body.scale);
   const bool far = chance(r, 0.3);
+  s.facts.distance = far ? 1 : -1;
   s.face_to_face(d + (far ? uniform(r, 0.5, 1.5) : 0.0), 0.1);
   const double stand = s.approach(uniform(r, 6, 15), d);
   // a raises the guard and punches; b's guard comes up only in reaction.
@@ -63,38 +65,36 @@ void kind_punch(Scene& s) {
   for (int side = 0; side < 2; ++side) arm_to(s.a.arms[side], tg, tg + uniform(r, 9, 13), pose::guard);
   s.a.crouch.move(tg, tg + 12, uniform(r, 0.02, 0.05));
   const int side = s.facts.hand;
-  const double tp = tg + uniform(r, 16, 28), hit = tp + uniform(r, 5, 8), back = hit + uniform(r, 3, 6);
-  const Person* b = &s.b;
   const bool block = s.facts.variant == 0;
-  const V3 aim = head_point(s.b, 0) - V3{0, 0.05, 0};
-  const V3 from_a = normalized(flat(s.a.root_at(0) - aim));
-  s.a.arms[side].world = [b, aim, from_a, block](int) { return aim + from_a * (block ? 0.16 : 0.0) * b->body.scale; };
-  Arm& fist = s.a.arms[side];
-  grab(fist, tp, hit);
-  let_go(fist, back, back + uniform(r, 8, 12));
-  s.a.twist.pulse(tp - 2, hit, back, back + 12, side_sign(side) * -uniform(r, 0.25, 0.4));
-  s.a.bend.pulse(tp, hit, back, back + 12, uniform(r, 0.06, 0.14));
+  const int punches = s.count(3);
   // b: the incoming fist comes at b's side opposite to a's hand.
   const int near = 1 - side;
-  const double tr = s.react(tp, 2, 5);
-  for (int k = 0; k < 2; ++k) arm_to(s.b.arms[k], tr, tr + 7, k == near && block ? pose::block : pose::guard);
-  s.b.crouch.move(tr, tr + 10, uniform(r, 0.02, 0.05));
-  if (block) {
-    arm_to(s.b.arms[near], back + 4, back + 14, pose::guard);
-    s.b.bend.pulse(tr, tr + 5, back, back + 10, 0.08);
-    s.b.neck_pitch.pulse(tr, tr + 5, back, back + 10, 0.15);
-  } else if (s.facts.variant == 1) {
-    s.b.bend.pulse(tr, tr + 6, back + 2, back + 14, -uniform(r, 0.25, 0.35));
-    s.b.shift_fwd.pulse(tr, tr + 6, back + 2, back + 14, -0.06);
-  } else if (s.facts.variant == 2) {
-    const double lean = (near == kLeft ? 1.0 : -1.0) * uniform(r, 0.22, 0.32);
-    s.b.side.pulse(tr, tr + 6, back + 2, back + 14, lean);
-    s.b.shift_lat.pulse(tr, tr + 6, back + 2, back + 14, -side_sign(near) * 0.06);
-  } else {
-    s.b.crouch.pulse(tr, tr + 6, back + 2, back + 16, uniform(r, 0.16, 0.22));
-    s.b.bend.pulse(tr, tr + 6, back + 2, back + 16, uniform(r, 0.3, 0.4));
-    s.b.look_w.pulse(tr, tr + 6, back + 2, back + 16, 0.3);
+  double tp = tg + uniform(r, 16, 28), back = tp;
+  const double tr0 = s.react(tp, 2, 5);
+  for (int k = 0; k < 2; ++k) arm_to(s.b.arms[k], tr0, tr0 + 7, k == near && block ? pose::block : pose::guard);
+  s.b.crouch.move(tr0, tr0 + 10, uniform(r, 0.02, 0.05));
+  for (int n = 0; n < punches; ++n) {
+    const double tr = n == 0 ? tr0 : s.react(tp, 2, 5);
+    back = strike(s.a, s.b, side, tp, block, r) - 12;
+    s.a.bend.pulse(tp, tp + 6, back, back + 10, s.amp(0.04, 0.16));
+    if (block) {
+      s.b.bend.pulse(tr, tr + 5, back, back + 8, 0.08);
+      s.b.neck_pitch.pulse(tr, tr + 5, back, back + 8, 0.15);
+    } else if (s.facts.variant == 1) {
+      s.b.bend.pulse(tr, tr + 6, back + 2, back + 12, -uniform(r, 0.25, 0.35));
+      s.b.shift_fwd.pulse(tr, tr + 6, back + 2, back + 12, -0.06);
+    } else if (s.facts.variant == 2) {
+      const double lean = (near == kLeft ? 1.0 : -1.0) * uniform(r, 0.22, 0.32);
+      s.b.side.pulse(tr, tr + 6, back + 2, back + 12, lean);
+      s.b.shift_lat.pulse(tr, tr + 6, back + 2, back + 12, -side_sign(near) * 0.06);
+    } else {
+      s.b.crouch.pulse(tr, tr + 6, back + 2, back + 14, uniform(r, 0.16, 0.22));
+      s.b.bend.pulse(tr, tr + 6, back + 2, back + 14, uniform(r, 0.3, 0.4));
+      s.b.look_w.pulse(tr, tr + 6, back + 2, back + 14, 0.3);
+    }
+    tp = back + uniform(r, 14, 22);
   }
+  if (block) arm_to(s.b.arms[near], back + 4, back + 14, pose::guard);
   const double relax = back + uniform(r, 20, 35);
   for (int k = 0; k < 2; ++k) {
     arm_to(s.a.arms[k], relax, relax + 15, rest_pose(s.a.arms[k]));
@@ -111,6 +111,7 @@ void kind_kick(Scene& s) {
   const int leg = s.facts.leg, support = 1 - leg;
   const double d = uniform(r, 1.05, 1.2) * 0.5 * (s.a.body.scale + s.b.body.scale);
   const bool far = chance(r, 0.3);
+  s.facts.distance = far ? 1 : -1;
   s.face_to_face(d + (far ? uniform(r, 0.6, 1.5) : 0.0), 0.1);
   const double stand = s.approach(uniform(r, 6, 15), d);
   const double tk = stand + uniform(r, 2, 12);
@@ -126,7 +127,7 @@ void kind_kick(Scene& s) {
   f.w.move(chamber - 2, chamber + 6, 1.0);
   f.up.move(chamber - 2, chamber + 6, 0.42 * L);
   f.fwd.move(chamber - 2, chamber + 6, 0.2 * L);
-  f.up.move(chamber + 6, extend, uniform(r, 0.55, 0.8) * L);
+  f.up.move(chamber + 6, extend, s.amp(0.45, 0.85) * L);
   f.fwd.move(chamber + 6, extend, uniform(r, 0.72, 0.82) * L);
   f.pitch.move(chamber + 6, extend, uniform(r, -0.3, 0.3));
   f.up.move(hold, retract, 0.42 * L);

@@ -10,6 +10,7 @@ namespace {
 // Starts at a contact distance, or further away with a walk up to it.
 double start_and_approach(Scene& s, double d_contact, double p_far = 0.5) {
   const bool far = chance(s.rng, p_far);
+  s.facts.distance = far ? 1 : -1;
   s.face_to_face(d_contact + (far ? uniform(s.rng, 0.8, 2.5) : uniform(s.rng, 0.0, 0.06)), far ? 0.3 : 0.12);
   return s.approach(uniform(s.rng, 8, 25), d_contact);
 }
@@ -28,7 +29,7 @@ void kind_handshake(Scene& s) {
   const double ta = std::max(5.0, stand - uniform(r, 0, 10)), arrive_a = ta + uniform(r, 12, 18);
   const double tb = s.react(ta + 4), arrive_b = tb + uniform(r, 10, 16);
   const double tc = std::max(arrive_a, arrive_b), tr = tc + uniform(r, 30, 65);
-  const double amp = uniform(r, 0.015, 0.035), freq = uniform(r, 1.8, 3.0);
+  const double amp = s.amp(0.01, 0.045), freq = uniform(r, 1.8, 3.0);
   auto shake = [m, tc, tr, amp, freq](int t) {
     const double env = window(t, tc, tc + 4, tr - 6, tr);
     return m + V3{0, env * amp * std::sin(2 * kPi * freq * (t - tc) / kFps), 0};
@@ -99,7 +100,10 @@ void kind_wave(Scene& s) {
   Rng& r = s.rng;
   s.facts.hand = chance(r, 0.7) ? kRight : kLeft;
   s.facts.other_hand = chance(r, 0.7) ? kRight : kLeft;
-  s.face_to_face(uniform(r, 1.6, 5.0), 0.5);
+  const double gap = uniform(r, 1.6, 5.0);
+  s.facts.distance = gap > 3.6 ? 1 : (gap < 2.2 ? -1 : 0);
+  s.face_to_face(gap, 0.5);
+  const double swing = s.amp(0.08, 0.26);
   for (int who = 0; who < 2; ++who) {
     Person& p = who == 0 ? s.a : s.b;
     const int side = who == 0 ? s.facts.hand : s.facts.other_hand;
@@ -112,9 +116,9 @@ void kind_wave(Scene& s) {
     const double up = t0 + uniform(r, 9, 15), dur = uniform(r, 40, 75), down = up + dur;
     Arm& arm = p.arms[side];
     ArmPose w = pose::wave;
-    w.up += uniform(r, -0.12, 0.08);
+    w.up += uniform(r, -0.12, 0.08) + 0.6 * (swing - 0.17);
     arm_to(arm, t0, up, w);
-    arm.out.oscillate(up - 3, down, uniform(r, 0.12, 0.2), uniform(r, 1.5, 2.6), 0, 8);
+    arm.out.oscillate(up - 3, down, swing * uniform(r, 0.9, 1.1), uniform(r, 1.5, 2.6), 0, 8);
     arm_to(arm, down, down + uniform(r, 12, 18), rest_pose(arm));
     p.side.pulse(t0, up, down, down + 15, -side_sign(side) * uniform(r, 0.02, 0.06));
     p.neck_pitch.pulse(t0 + 3, up + 3, down, down + 10, -0.05);
@@ -168,7 +172,7 @@ void kind_bow(Scene& s) {
     Person& p = who == 0 ? s.a : s.b;
     if (who == 1) t0 = s.react(t0 + 6, 6, 18);
     const double down = t0 + uniform(r, 14, 24), hold = down + uniform(r, 8, 24), up = hold + uniform(r, 14, 24);
-    const double depth = uniform(r, 0.45, 0.9);
+    const double depth = s.amp(0.3, 1.0);
     p.bend.pulse(t0, down, hold, up, depth);
     p.look_w.pulse(t0, down - 6, hold, up, 0.0);
     p.neck_pitch.pulse(t0 + 3, down + 3, hold, up + 3, uniform(r, 0.15, 0.35));

@@ -82,6 +82,7 @@ void kind_give(Scene& s) {
   const double h = s.hand_height(uniform(r, 0.42, 0.55));
   const double d = s.contact_distance(ha, hb, h, uniform(r, 0.84, 0.9));
   const bool far = chance(r, 0.4);
+  s.facts.distance = far ? 1 : -1;
   s.face_to_face(d + (far ? uniform(r, 0.8, 2.0) : uniform(r, 0.0, 0.05)), far ? 0.3 : 0.1);
   const double stand = s.approach(uniform(r, 6, 15), d);
   const V3 m = s.meeting_point(ha, hb, h);
@@ -221,6 +222,7 @@ void kind_pat_shoulder(Scene& s) {
   }
   const double d = std::max(0.38 * 0.5 * (s.a.body.scale + s.b.body.scale), 0.5 * (lo + hi));
   const bool far = chance(r, 0.5);
+  s.facts.distance = far ? 1 : -1;
   s.face_to_face(d + (far ? uniform(r, 0.8, 2.0) : uniform(r, 0.0, 0.04)), far ? 0.25 : 0.08);
   // b is downcast from the start.
   s.b.bend = Curve(uniform(r, 0.15, 0.28));
@@ -228,8 +230,9 @@ void kind_pat_shoulder(Scene& s) {
   s.b.look_w = Curve(0.0);
   const double stand = s.approach(uniform(r, 6, 15), d);
   const double ta = stand + uniform(r, 0, 8), arrive = ta + uniform(r, 14, 20);
-  const double pats = uniform(r, 30, 55), tr = arrive + pats;
-  const double amp = uniform(r, 0.02, 0.035), freq = uniform(r, 1.5, 2.5);
+  s.facts.repeats = uniform_int(r, 2, 4);
+  const double amp = s.amp(0.015, 0.045), freq = uniform(r, 1.5, 2.5);
+  const double tr = arrive + s.facts.repeats * kFps / freq;
   const Person* b = &s.b;
   Arm& arm = s.a.arms[ha];
   arm.world = [b, shoulder_b, arrive, tr, amp, freq](int t) {

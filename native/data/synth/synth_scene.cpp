@@ -3,6 +3,7 @@
 #include <ATen/ATen.h>
 
 #include "hitmm/motion/skeleton.h"
+#include "synth_retime.h"
 
 namespace hitmm::synth {
 
@@ -98,21 +99,40 @@ double Scene::shoulder_height() const {
   return 0.5 * (a.body.rest(l_shoulder).y + b.body.rest(l_shoulder).y);
 }
 
+double Scene::amp(double lo, double hi) {
+  const double third = (hi - lo) / 3.0;
+  if (facts.amplitude < 0) return uniform(rng, lo, lo + third);
+  if (facts.amplitude > 0) return uniform(rng, hi - third, hi);
+  return uniform(rng, lo, hi);
+}
+
+int Scene::count(int max) {
+  facts.repeats = uniform_int(rng, 1, max);
+  return facts.repeats;
+}
+
 void Scene::add_contact(int joint_a, int joint_b, double first, double last) {
   contacts.push_back({joint_a, joint_b, static_cast<int>(std::ceil(first)), static_cast<int>(std::floor(last))});
 }
 
 at::Tensor Scene::finish() {
-  const int T = std::max(60, std::min(300, static_cast<int>(std::ceil(end + uniform(rng, 12, 40)))));
-  a.frames = b.frames = T;
+  const int n = std::max(60, std::min(300, static_cast<int>(std::ceil(end + uniform(rng, 12, 40)))));
+  a.frames = b.frames = n;
   plan_locomotion(a);
   plan_locomotion(b);
   Person* order[2] = {first_realised == 0 ? &a : &b, first_realised == 0 ? &b : &a};
   realise(*order[0]);
   realise(*order[1]);
+  // A slower or faster clip: the realised motion resampled, at most 300 frames and at least 60.
+  const int T = std::max(60, std::min(300, static_cast<int>(std::lround(n * tempo))));
+  if (T != n) {
+    a.joints = retime(a.joints, T);
+    b.joints = retime(b.joints, T);
+  }
+  const double stretch = static_cast<double>(T - 1) / (n - 1);
   for (Contact& c : contacts) {
-    c.first = std::max(0, std::min(T - 1, c.first));
-    c.last = std::max(c.first, std::min(T - 1, c.last));
+    c.first = std::max(0, std::min(T - 1, static_cast<int>(std::ceil(c.first * stretch))));
+    c.last = std::max(c.first, std::min(T - 1, static_cast<int>(std::floor(c.last * stretch))));
   }
   const Quat world = rot_y(uniform(rng, -kPi, kPi));
   const V3 shift{uniform(rng, -1.0, 1.0), 0, uniform(rng, -1.0, 1.0)};

@@ -25,7 +25,15 @@ struct ClipFacts {
   int variant = 0;      // kind-specific (block / dodge, ...)
   int turn = 0;         // +1 to the left / counterclockwise, -1 to the right / clockwise
   bool approach = false;
+  // Modifiers a user may ask for; 0 is "not said". The motion honours each one that is set.
+  int speed = 0;       // -1 slowly, +1 quickly (the whole clip is retimed by Scene::tempo)
+  int amplitude = 0;   // -1 small / gently, +1 big / hard (kinds draw from Scene::amp)
+  int emotion = 0;     // kCalm, kAngry, kHappy, kShy (tempo, amplitude and posture)
+  int repeats = 0;     // how many times the repeated motion happens (0: the kind does not count)
+  int distance = 0;    // -1 up close from the start, +1 from far away (an approach)
 };
+
+constexpr int kCalm = 0, kAngry = 1, kHappy = 2, kShy = 3;
 
 struct Scene {
   explicit Scene(Rng& r);
@@ -36,6 +44,13 @@ struct Scene {
   std::vector<Contact> contacts;
   double end = 0;          // last frame of the action; the clip gets a short tail after it
   int first_realised = 1;  // person realised first (the other's world targets may use its joints)
+  double tempo = 1.0;      // the realised clip is resampled to tempo times its frames (> 1: slower)
+
+  // A value from [lo, hi]: its lower third for a small / gentle clip, its upper third for a big /
+  // hard one, all of it otherwise.
+  double amp(double lo, double hi);
+  // How many times a repeated motion happens: 1..max, written into facts.repeats.
+  int count(int max);
 
   // a at the origin facing +Z, b `distance` ahead facing a, both with a little random error.
   void face_to_face(double distance, double yaw_error = 0.25);

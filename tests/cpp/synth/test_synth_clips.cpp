@@ -31,14 +31,14 @@ TEST(SynthDeterminism, DifferentSeedsAndIndicesDiffer) {
   }
 }
 
-TEST(SynthKinds, AtLeastSixteenKinds) {
+TEST(SynthKinds, TheFirstSixteenKindsStay) {
   const auto& kinds = synth_kinds();
-  EXPECT_GE(kinds.size(), 16u);
+  EXPECT_GE(kinds.size(), 32u);
   for (const char* k : {"handshake", "hug", "wave", "high_five", "fist_bump", "bow", "push", "punch", "kick", "pull",
                         "walk_toward", "give", "dance", "chase", "pat_shoulder", "point"}) {
     EXPECT_NE(std::find(kinds.begin(), kinds.end(), k), kinds.end()) << k;
   }
-  EXPECT_EQ(synth_kind_for({}, 17), kinds[1]);
+  EXPECT_EQ(synth_kind_for({}, static_cast<int64_t>(kinds.size()) + 1), kinds[1]);
   EXPECT_EQ(synth_kind_for({"bow", "hug"}, 3), "hug");
 }
 
@@ -92,11 +92,11 @@ TEST(SynthCaptions, ThreeDistinctCaptionsNamingTheSide) {
     }
   }
   const std::set<std::string> lateral{"wave", "high_five", "fist_bump", "punch", "kick", "pull", "give",
-                                      "pat_shoulder", "point"};
+                                      "pat_shoulder", "point", "pull_elbow", "help_up", "fight", "tag"};
   for (const auto& kind : lateral) {
     for (const SynthClip& c : test::synth_samples().at(kind)) EXPECT_FALSE(c.side_word.empty()) << kind;
   }
-  EXPECT_GT(all.size(), 150u);
+  EXPECT_GT(all.size(), 300u);
 }
 
 TEST(SynthCaptions, KickNamesTheKickingLeg) {

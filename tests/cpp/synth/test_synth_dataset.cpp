@@ -11,9 +11,11 @@
 #include <sstream>
 
 #include "hitmm/data/data_stats.h"
+#include "hitmm/data/interhuman_dataset.h"
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/data/synth.h"
 #include "hitmm/motion/atomic_file.h"
+#include "hitmm/motion/errors.h"
 
 namespace hitmm {
 namespace {
@@ -101,6 +103,34 @@ TEST_F(SynthDataset, StatsPassTheThresholds) {
   EXPECT_NE(format_data_stats(s, check_data_stats(s)).find("PASS"), std::string::npos);
 }
 
+TEST_F(SynthDataset, PhrasingSplitGradesTheTestClipsWithHeldoutCaptions) {
+  const auto test_ids = lines(dir_ / "test.txt");
+  EXPECT_EQ(lines(dir_ / "test_phrasing.txt"), test_ids);
+  size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir_ / "annots_phrasing")) {
+    EXPECT_NE(std::find(test_ids.begin(), test_ids.end(), e.path().stem().string()), test_ids.end()) << e.path();
+    ++files;
+  }
+  EXPECT_EQ(files, test_ids.size());
+  DatasetOptions o;
+  o.root = dir_.string();
+  o.split = "test_phrasing";
+  const InterHumanDataset phrasing = InterHumanDataset::load(o);
+  o.split = "test";
+  const InterHumanDataset plain = InterHumanDataset::load(o);
+  ASSERT_EQ(phrasing.size(), test_ids.size());
+  ASSERT_EQ(plain.size(), test_ids.size());
+  for (size_t i = 0; i < phrasing.size(); ++i) {
+    EXPECT_EQ(phrasing.clip(i).id, plain.clip(i).id);
+    EXPECT_TRUE(at::equal(phrasing.clip(i).joints, plain.clip(i).joints));
+    const SynthClip expected = synth_clip(synth_kind_for({}, std::stoi(plain.clip(i).id)), 99, std::stoi(plain.clip(i).id));
+    EXPECT_EQ(phrasing.clip(i).captions, expected.heldout_captions);
+    EXPECT_EQ(plain.clip(i).captions, expected.captions);
+  }
+  o.split = "phrasing";
+  EXPECT_THROW(InterHumanDataset::load(o), InvalidArgument);
+}
+
 TEST(SynthDatasetDeterminism, SameSeedGivesIdenticalFilesOnAnyThreadCount) {
   const fs::path one = fresh_dir("one"), two = fresh_dir("two");
   SynthOptions o;
@@ -118,7 +148,9 @@ TEST(SynthDatasetDeterminism, SameSeedGivesIdenticalFilesOnAnyThreadCount) {
     EXPECT_EQ(read_file(e.path().string()), read_file((two / rel).string())) << rel;
     ++files;
   }
-  EXPECT_EQ(files, 6u * 3 + 6);
+  // 3 files per clip; train/val/test/test_phrasing.txt, ignore_list, kinds.tsv, contacts.tsv
+  // (6 clips leave the test split, and so annots_phrasing/, empty).
+  EXPECT_EQ(files, 6u * 3 + 7);
   fs::remove_all(one);
   fs::remove_all(two);
 }

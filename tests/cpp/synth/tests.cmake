@@ -4,6 +4,7 @@ add_executable(hitmm_synth_tests
   cpp/synth/test_synth_clips.cpp
   cpp/synth/test_synth_physics.cpp
   cpp/synth/test_synth_dataset.cpp
+  cpp/synth/test_synth_modifiers.cpp
 )
 target_link_libraries(hitmm_synth_tests PRIVATE hitmm_data GTest::gtest_main)
 target_compile_definitions(hitmm_synth_tests PRIVATE HITMM_TEST_DATA_DIR="${HITMM_TEST_DATA_DIR}")

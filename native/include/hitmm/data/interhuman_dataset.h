@@ -3,6 +3,8 @@
 //
 //   <root>/{train,val,test}.txt, <root>/ignore_list.txt (optional): one clip id per line
 //   <root>/motions_processed/person{1,2}/<id>.npy, <root>/annots/<id>.txt
+//   <root>/test_phrasing.txt + <root>/annots_phrasing/<id>.txt (optional, from `hitmm synth`): the
+//   test clips with held-out captions, read as the split test_phrasing
 //
 // Clips are held in memory as joints and local rotations; features are made per sample (after
 // cropping, mirroring and swapping) by hitmm/data/augment.h.
@@ -19,7 +21,7 @@ namespace hitmm {
 
 struct DatasetOptions {
   std::string root;
-  std::string split = "train";   // train | val | test | all (the union of the three lists)
+  std::string split = "train";   // train | val | test | test_phrasing | all (train + val + test)
   int64_t min_frames = 15;       // clips with fewer frames are refused (or skipped)
   bool skip_bad = false;         // skip and report bad clips instead of stopping at the first
   int64_t max_clips = -1;        // read at most this many clips of the split (-1: all)
@@ -60,6 +62,8 @@ class InterHumanDataset {
   std::vector<std::string> problems_;
 };
 
+// The folder a split's captions are read from: annots_phrasing for test_phrasing, annots otherwise.
+std::string captions_folder(const std::string& split);
 // The ids of a split list (blank lines ignored); IoError when the list is missing.
 std::vector<std::string> read_split(const std::string& root, const std::string& split);
 
