@@ -207,7 +207,7 @@ void kind_pull_elbow(Scene& s) {
   s.facts.hand = chance(r, 0.7) ? kRight : kLeft;
   const int ha = s.facts.hand, hb = 1 - ha;  // facing each other: a's right takes b's left arm
   const double scale = 0.5 * (s.a.body.scale + s.b.body.scale);
-  const double d = uniform(r, 0.4, 0.45) * scale;
+  const double d = uniform(r, 0.36, 0.4) * scale;
   const bool far = chance(r, 0.4);
   s.facts.distance = far ? 1 : 0;
   s.face_to_face(d + (far ? uniform(r, 0.8, 1.8) : 0.0), far ? 0.2 : 0.06);
@@ -221,15 +221,14 @@ void kind_pull_elbow(Scene& s) {
   grab(arm, ta + 4, grip);
   // a leans back and pulls; b leans back resisting, then gives in and is pulled a few steps.
   const double pull = grip + uniform(r, 4, 8), resist = s.react(pull, 3, 6), give = resist + uniform(r, 20, 35);
-  s.a.bend.move(pull, pull + 8, -uniform(r, 0.05, 0.1));
-  s.b.bend.move(resist, resist + 8, -uniform(r, 0.1, 0.18));
-  s.b.shift_fwd.pulse(resist, resist + 8, give, give + 8, -0.05);
-  arm_to(s.b.arms[hb], resist, resist + 8, ArmPose{0.05, -0.55, 0.5, 0.6, -1.0, -0.2});
+  s.a.bend.move(pull, pull + 8, -uniform(r, 0.04, 0.08));
+  s.b.bend.move(resist, resist + 12, -uniform(r, 0.08, 0.14));
+  arm_to(s.b.arms[hb], resist, resist + 14, ArmPose{0.05, -0.6, 0.4, 0.6, -1.0, -0.2});
   Gait g = Gait::shuffle(r);
   g.step = uniform(r, 0.25, 0.32);
   const V3 back = yaw_forward(s.a.stance_yaw) * -uniform(r, 0.6, 1.1);
   const double a_done = walk_to(s.a, give, stance_centre(s.a) + back, s.a.stance_yaw, g);
-  const double b_done = walk_to(s.b, give + uniform(r, 2, 4), stance_centre(s.b) + back, s.b.stance_yaw, g);
+  const double b_done = walk_to(s.b, give + uniform(r, 1, 3), stance_centre(s.b) + back, s.b.stance_yaw, g);
   s.b.bend.move(give, give + 10, uniform(r, 0.05, 0.12));
   const double tr = std::max(a_done, b_done) + uniform(r, 4, 12);
   s.a.bend.move(tr, tr + 12, 0.0);

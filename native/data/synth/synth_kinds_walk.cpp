@@ -71,8 +71,8 @@ void kind_lead_by_hand(Scene& s) {
   const Scene* sp = &s;
   auto point = [sp, ha, hb, h](int t) { return live_meeting_point(*sp, ha, hb, h, t); };
   Gait g = Gait::walk(r, 0.9);
-  const double done = walk_together(s, tc + uniform(r, 4, 8), uniform(r, 2.5, 4.5), uniform(r, 3, 6), g,
-                                    uniform(r, 0.1, 0.2));
+  const double done = walk_together(s, tc + uniform(r, 4, 8), uniform(r, 2.5, 4.5), uniform(r, 2, 4), g,
+                                    uniform(r, 0.05, 0.12));
   const double tr = done + uniform(r, 8, 16);
   for (int who = 0; who < 2; ++who) {
     Person& p = who == 0 ? s.a : s.b;
@@ -114,13 +114,14 @@ void kind_pass_by(Scene& s) {
 void kind_bump(Scene& s) {
   Rng& r = s.rng;
   const double gap = uniform(r, 3.0, 4.5);
-  // Right shoulders meet: a (facing +Z) has its right at -X, b (facing -Z) at +X, so b walks
-  // on a line that far to a's right.
-  const double reach_x = -(std::abs(s.a.body.rest(r_shoulder).x) + std::abs(s.b.body.rest(r_shoulder).x) - 0.04);
+  // Right shoulders meet: a faces +Z, b faces -Z on a line to a's right, and b's stance ends where
+  // its right shoulder is just ahead of a's (offset: from a's final centre to b's).
+  const V3 sa = s.a.body.rest(r_shoulder), sb = rotate(rot_y(kPi), s.b.body.rest(r_shoulder));
+  const V3 offset = flat(sa - sb) + V3{0, 0, 0.1 * 0.5 * (s.a.body.scale + s.b.body.scale)};
+  const double reach_x = offset.x, z_gap = offset.z;
   s.a.place({0, 0, 0}, 0.0);
   s.b.place({reach_x, 0, gap}, kPi);
   const double meet = uniform(r, 0.55, 0.65) * gap;
-  const double z_gap = 0.12 * 0.5 * (s.a.body.scale + s.b.body.scale);
   Gait ga = Gait::walk(r), gb = Gait::walk(r);
   const double t0 = uniform(r, 5, 12);
   const double a_done = walk_to(s.a, t0, {0, 0, meet - 0.5 * z_gap}, 0.0, ga);
@@ -135,7 +136,7 @@ void kind_bump(Scene& s) {
   s.a.neck_pitch = Curve(uniform(r, 0.25, 0.4));
   s.b.neck_yaw = Curve(uniform(r, -0.6, -0.3));
   for (Person* p : {&s.a, &s.b}) {
-    const double t = p == &s.a ? hit : hit + 2;
+    const double t = p == &s.a ? hit + 4 : hit + 5;
     p->twist.pulse(t, t + 5, t + 12, t + 28, -uniform(r, 0.3, 0.5));
     p->side.pulse(t, t + 5, t + 12, t + 26, uniform(r, 0.05, 0.1));
     p->neck_pitch.move(t + 2, t + 10, 0.0);
@@ -147,9 +148,9 @@ void kind_bump(Scene& s) {
     }
   }
   Gait back = Gait::shuffle(r);
-  const double a_back = walk_to(s.a, hit + 6, {0, 0, meet - 0.5 * z_gap - uniform(r, 0.2, 0.35)}, 0.0, back);
-  const double b_back = walk_to(s.b, hit + 8, {reach_x, 0, meet + 0.5 * z_gap + uniform(r, 0.2, 0.35)}, kPi, back);
-  s.add_contact(r_shoulder, r_shoulder, hit - 1, hit + 3);
+  const double a_back = walk_to(s.a, hit + 10, {0, 0, meet - 0.5 * z_gap - uniform(r, 0.2, 0.35)}, 0.0, back);
+  const double b_back = walk_to(s.b, hit + 12, {reach_x, 0, meet + 0.5 * z_gap + uniform(r, 0.2, 0.35)}, kPi, back);
+  s.add_contact(r_shoulder, r_shoulder, hit, hit + 4);
   s.end = std::max(a_back, b_back) + uniform(r, 20, 35);
 }
 

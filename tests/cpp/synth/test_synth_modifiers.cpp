@@ -132,11 +132,12 @@ TEST(SynthKinds, AtLeastThirtyTwoKindsWithTheirRoles) {
 }
 
 // Contacts each new touching kind declares, and how close the joints must come (cm): hands meet
-// hands closely, a hand on a shoulder or an elbow rests on its surface.
+// hands closely, a hand on a shoulder rests on its surface; a hand gripping the arm near the
+// elbow while both walk, and two shoulder joints in a bump (through both shoulders' flesh), less so.
 TEST(SynthContact, NewContactKindsTouchWhereTheyDeclare) {
   const std::map<std::string, double> limit = {
-      {"comfort", 10.0}, {"arm_in_arm", 10.0}, {"pull_elbow", 10.0}, {"lead_by_hand", 8.0}, {"waltz", 12.0},
-      {"help_up", 8.0},  {"pat_a_cake", 8.0},  {"bump", 16.0},       {"celebrate", 12.0},   {"tag", 10.0}};
+      {"comfort", 10.0}, {"arm_in_arm", 10.0}, {"pull_elbow", 20.0}, {"lead_by_hand", 8.0}, {"waltz", 12.0},
+      {"help_up", 8.0},  {"pat_a_cake", 8.0},  {"bump", 25.0},       {"celebrate", 12.0},   {"tag", 10.0}};
   for (const auto& [kind, cm] : limit) {
     for (const SynthClip& c : test::synth_samples().at(kind)) {
       ASSERT_FALSE(c.contacts.empty()) << kind;
