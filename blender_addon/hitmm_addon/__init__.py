@@ -16,8 +16,8 @@ bl_info = {
 
 if "bpy" in locals():
     import importlib
-    for _name in ("abi", "native", "jobs", "reporting", "rig_data", "keyframes", "characters",
-                  "scene_takes", "preferences", "properties", "operators", "export",
+    for _name in ("abi", "native", "jobs", "reporting", "registration", "rig_data", "keyframes",
+                  "characters", "scene_takes", "preferences", "properties", "operators", "export",
                   "skeleton_characters", "export_operator", "ui"):
         if _name in locals():
             importlib.reload(locals()[_name])

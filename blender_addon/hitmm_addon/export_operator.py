@@ -7,6 +7,7 @@ from bpy.props import EnumProperty, StringProperty
 from bpy_extras.io_utils import ExportHelper
 
 from . import export, reporting, scene_takes
+from .registration import register_classes, unregister_classes
 
 _EXTENSIONS = {fmt: ext for ext, fmt in export.FORMATS.items()}
 _active_take = scene_takes.active_take
@@ -68,10 +69,8 @@ classes = (HITMM_OT_export_take,)
 
 
 def register():
-    for cls in classes:
-        bpy.utils.register_class(cls)
+    register_classes(classes)
 
 
 def unregister():
-    for cls in reversed(classes):
-        bpy.utils.unregister_class(cls)
+    unregister_classes(classes)

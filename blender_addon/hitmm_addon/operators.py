@@ -7,6 +7,7 @@ from bpy.props import EnumProperty, StringProperty
 from bpy_extras.io_utils import ImportHelper
 
 from . import characters, jobs, native, rig_data, scene_takes
+from .registration import register_classes, unregister_classes
 from .reporting import report_failure, run_reported
 from .rigmath import bone_names, takes
 
@@ -312,10 +313,8 @@ classes = (HITMM_OT_generate, HITMM_OT_edit, HITMM_OT_cancel, HITMM_OT_load_inte
 
 
 def register():
-    for cls in classes:
-        bpy.utils.register_class(cls)
+    register_classes(classes)
 
 
 def unregister():
-    for cls in reversed(classes):
-        bpy.utils.unregister_class(cls)
+    unregister_classes(classes)

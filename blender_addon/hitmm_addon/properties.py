@@ -4,6 +4,7 @@ from bpy.props import (BoolProperty, CollectionProperty, EnumProperty, FloatProp
                        PointerProperty, StringProperty)
 
 from . import jobs, scene_takes
+from .registration import register_classes, unregister_classes
 
 
 def _is_armature(self, obj):
@@ -109,8 +110,7 @@ classes = (HITMM_PG_bone_map, HITMM_PG_take, HITMM_PG_scene)
 
 
 def register():
-    for cls in classes:
-        bpy.utils.register_class(cls)
+    register_classes(classes)
     bpy.types.Scene.hitmm = PointerProperty(type=HITMM_PG_scene)
     bpy.types.Object.hitmm_mapping = CollectionProperty(type=HITMM_PG_bone_map)
     bpy.types.Object.hitmm_mapping_index = IntProperty()
@@ -122,5 +122,4 @@ def unregister():
     del bpy.types.Object.hitmm_mapping_index
     del bpy.types.Object.hitmm_mapping
     del bpy.types.Scene.hitmm
-    for cls in reversed(classes):
-        bpy.utils.unregister_class(cls)
+    unregister_classes(classes)

@@ -2,6 +2,7 @@
 import bpy
 
 from . import native, rig_data, scene_takes
+from .registration import register_classes, unregister_classes
 from .rigmath.structure import UNSURE
 
 
@@ -160,10 +161,8 @@ classes = (HITMM_UL_takes, HITMM_UL_mapping, HITMM_PT_main, HITMM_PT_characters,
 
 
 def register():
-    for cls in classes:
-        bpy.utils.register_class(cls)
+    register_classes(classes)
 
 
 def unregister():
-    for cls in reversed(classes):
-        bpy.utils.unregister_class(cls)
+    unregister_classes(classes)
