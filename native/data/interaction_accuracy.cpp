@@ -7,11 +7,11 @@
 #include <exception>
 #include <filesystem>
 #include <sstream>
-#include <thread>
 
 #include "hitmm/data/interhuman_dataset.h"
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/core/errors.h"
+#include "hitmm/core/parallel.h"
 #include "hitmm/motion/skeleton.h"
 #include "hitmm/core/tensor_checks.h"
 
@@ -194,27 +194,12 @@ std::vector<KindAccuracy> ground_truth_accuracy(const std::string& root,
     }
   }
   std::vector<ClipAccuracy> graded(ids.size());
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(ids.size())));
-  std::vector<std::exception_ptr> errors(threads);
-  auto work = [&](int w) {
-    try {
-      for (size_t i = w; i < ids.size(); i += threads) {
-        const std::string kind = kinds.kind(ids[i]);
-        const auto spec = specs.find(kind);
-        const auto joints = read_interhuman_joints(root, ids[i]);
-        graded[i] = grade_interaction(joints, joints, kind, spec == specs.end() ? nullptr : &spec->second);
-      }
-    } catch (...) {
-      errors[w] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < threads; ++w) pool.emplace_back(work, w);
-  work(0);
-  for (auto& t : pool) t.join();
-  for (auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  parallel_for(ids.size(), threads, [&](int, size_t i) {
+    const std::string kind = kinds.kind(ids[i]);
+    const auto spec = specs.find(kind);
+    const auto joints = read_interhuman_joints(root, ids[i]);
+    graded[i] = grade_interaction(joints, joints, kind, spec == specs.end() ? nullptr : &spec->second);
+  });
   return summarize_accuracy(graded);
 }
 

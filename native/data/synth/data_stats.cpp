@@ -8,13 +8,13 @@
 #include <filesystem>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "hitmm/data/contact_specs.h"
 #include "hitmm/data/interhuman_dataset.h"
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/core/atomic_file.h"
 #include "hitmm/core/errors.h"
+#include "hitmm/core/parallel.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/motion/npy.h"
 #include "hitmm/motion/skeleton.h"
@@ -159,72 +159,57 @@ DataStats compute_data_stats(const std::string& root, int threads) {
   }
   if (clips.empty()) throw FormatError(root + ": no clips listed (kinds.tsv or train/val/test.txt)");
   const auto& contacts = data_kinds.contacts_of;
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(clips.size())));
-  std::vector<Accumulator> acc(threads);
-  std::vector<std::exception_ptr> errors(threads);
-  auto work = [&](int w) {
-    try {
-      Accumulator& A = acc[w];
-      for (size_t i = w; i < clips.size(); i += threads) {
-        const auto& [id, kind] = clips[i];
-        at::Tensor joints = at::stack({read_positions(root, 0, id), read_positions(root, 1, id)});  // [2, T, 22, 3]
-        const int64_t T = joints.size(1);
-        const ClipPhysics phys = measure_clip_physics(joints);
-        KindStats& K = A.kinds[kind];
-        ++K.clips;
-        K.min_pelvis_distance_m = std::min(K.min_pelvis_distance_m, phys.min_pelvis_distance_m);
-        K.min_trunk_distance_m = std::min(K.min_trunk_distance_m, phys.min_trunk_distance_m);
-        for (double s : phys.slide_cm) {
-          A.slide_sum += s;
-          ++A.slide_hist[std::min<int64_t>(5000, static_cast<int64_t>(s * 100.0))];
-        }
-        A.slide_samples += static_cast<int64_t>(phys.slide_cm.size());
-        A.pen_max = std::max(A.pen_max, phys.penetration_max_cm);
-        A.pen_sum += phys.penetration_mean_cm * 2 * T;
-        A.pen_frames += 2 * T;
-        ++A.clips;
-        A.frames += T;
-        ++A.lengths[std::min<int64_t>(10, std::max<int64_t>(0, static_cast<int64_t>(std::ceil(T / 30.0)) - 1))];
-        auto it = contacts.find(id);
-        if (it != contacts.end()) {
-          for (const ContactRow& c : it->second) {
-            for (double d : joint_distances_cm(joints, c.joint_a, c.joint_b, c.first, std::min(c.last, T - 1))) {
-              ++K.contact_frames;
-              A.contact_sums[kind] += d;
-              K.contact_max_cm = std::max(K.contact_max_cm, d);
-              if (kind == "handshake" && c.joint_a == r_wrist && c.joint_b == r_wrist) {
-                A.handshake_max = std::max(A.handshake_max, d);
-              }
-            }
-          }
-        }
-        const auto annots = (dir / "annots" / (id + ".txt")).string();
-        if (fs::exists(annots)) {
-          for (const auto& caption : read_captions(annots)) {
-            ++A.captions;
-            std::string word;
-            for (char ch : caption + " ") {
-              if (std::isalpha(static_cast<unsigned char>(ch))) {
-                word += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-              } else if (!word.empty()) {
-                A.words.insert(word);
-                word.clear();
-              }
-            }
+  std::vector<Accumulator> acc(static_cast<size_t>(std::max(1, std::min<int>(threads, static_cast<int>(clips.size())))));
+  parallel_for(clips.size(), static_cast<int>(acc.size()), [&](int w, size_t i) {
+    Accumulator& A = acc[static_cast<size_t>(w)];
+    const auto& [id, kind] = clips[i];
+    at::Tensor joints = at::stack({read_positions(root, 0, id), read_positions(root, 1, id)});  // [2, T, 22, 3]
+    const int64_t T = joints.size(1);
+    const ClipPhysics phys = measure_clip_physics(joints);
+    KindStats& K = A.kinds[kind];
+    ++K.clips;
+    K.min_pelvis_distance_m = std::min(K.min_pelvis_distance_m, phys.min_pelvis_distance_m);
+    K.min_trunk_distance_m = std::min(K.min_trunk_distance_m, phys.min_trunk_distance_m);
+    for (double s : phys.slide_cm) {
+      A.slide_sum += s;
+      ++A.slide_hist[std::min<int64_t>(5000, static_cast<int64_t>(s * 100.0))];
+    }
+    A.slide_samples += static_cast<int64_t>(phys.slide_cm.size());
+    A.pen_max = std::max(A.pen_max, phys.penetration_max_cm);
+    A.pen_sum += phys.penetration_mean_cm * 2 * T;
+    A.pen_frames += 2 * T;
+    ++A.clips;
+    A.frames += T;
+    ++A.lengths[std::min<int64_t>(10, std::max<int64_t>(0, static_cast<int64_t>(std::ceil(T / 30.0)) - 1))];
+    auto it = contacts.find(id);
+    if (it != contacts.end()) {
+      for (const ContactRow& c : it->second) {
+        for (double d : joint_distances_cm(joints, c.joint_a, c.joint_b, c.first, std::min(c.last, T - 1))) {
+          ++K.contact_frames;
+          A.contact_sums[kind] += d;
+          K.contact_max_cm = std::max(K.contact_max_cm, d);
+          if (kind == "handshake" && c.joint_a == r_wrist && c.joint_b == r_wrist) {
+            A.handshake_max = std::max(A.handshake_max, d);
           }
         }
       }
-    } catch (...) {
-      errors[w] = std::current_exception();
     }
-  };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < threads; ++w) pool.emplace_back(work, w);
-  work(0);
-  for (auto& t : pool) t.join();
-  for (auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+    const auto annots = (dir / "annots" / (id + ".txt")).string();
+    if (fs::exists(annots)) {
+      for (const auto& caption : read_captions(annots)) {
+        ++A.captions;
+        std::string word;
+        for (char ch : caption + " ") {
+          if (std::isalpha(static_cast<unsigned char>(ch))) {
+            word += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+          } else if (!word.empty()) {
+            A.words.insert(word);
+            word.clear();
+          }
+        }
+      }
+    }
+  });
 
   DataStats out;
   out.length_seconds.assign(11, 0);

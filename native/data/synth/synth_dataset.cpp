@@ -1,16 +1,13 @@
 // Writing a generated dataset in InterHuman's layout, clips on several threads.
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <exception>
 #include <filesystem>
-#include <mutex>
-#include <thread>
 
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/data/synth.h"
 #include "hitmm/core/atomic_file.h"
 #include "hitmm/core/errors.h"
+#include "hitmm/core/parallel.h"
 #include "synth_math.h"
 
 namespace hitmm {
@@ -61,39 +58,24 @@ SynthSummary write_synth_dataset(const std::string& root, const SynthOptions& op
   const fs::path dir(root);
   std::vector<std::string> kinds(n), contacts(n);
   std::vector<int64_t> frames(n, 0);
-  std::atomic<int64_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  auto worker = [&] {
-    for (int64_t i = next++; i < n; i = next++) {
-      try {
-        const std::string kind = synth_kind_for(options.kinds, i);
-        SynthClip clip = synth_clip(kind, options.seed, i);
-        const std::string id = clip_id(i);
-        write_interhuman_clip(root, id, clip.interaction, clip.captions);
-        if (is_test[i]) {
-          std::string text;
-          for (const auto& c : clip.heldout_captions) text += c + "\n";
-          write_file_atomic((dir / "annots_phrasing" / (id + ".txt")).string(), text);
-        }
-        kinds[i] = id + "\t" + kind + "\n";
-        for (const SynthContact& c : clip.contacts) {
-          contacts[i] += id + "\t" + kind + "\t" + std::to_string(c.joint_a) + "\t" + std::to_string(c.joint_b) +
-                         "\t" + std::to_string(c.first) + "\t" + std::to_string(c.last) + "\n";
-        }
-        frames[i] = clip.interaction.n_frames();
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        next = n;
-      }
+  parallel_for(static_cast<size_t>(n), static_cast<int>(std::min<int64_t>(options.threads, n)), [&](int, size_t item) {
+    const auto i = static_cast<int64_t>(item);
+    const std::string kind = synth_kind_for(options.kinds, i);
+    SynthClip clip = synth_clip(kind, options.seed, i);
+    const std::string id = clip_id(i);
+    write_interhuman_clip(root, id, clip.interaction, clip.captions);
+    if (is_test[i]) {
+      std::string text;
+      for (const auto& c : clip.heldout_captions) text += c + "\n";
+      write_file_atomic((dir / "annots_phrasing" / (id + ".txt")).string(), text);
     }
-  };
-  const int threads = static_cast<int>(std::min<int64_t>(options.threads, n));
-  std::vector<std::thread> pool;
-  for (int k = 0; k < threads; ++k) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+    kinds[i] = id + "\t" + kind + "\n";
+    for (const SynthContact& c : clip.contacts) {
+      contacts[i] += id + "\t" + kind + "\t" + std::to_string(c.joint_a) + "\t" + std::to_string(c.joint_b) +
+                     "\t" + std::to_string(c.first) + "\t" + std::to_string(c.last) + "\n";
+    }
+    frames[i] = clip.interaction.n_frames();
+  });
 
   auto list = [&](int64_t from, int64_t to) {
     std::vector<int64_t> part(ids.begin() + from, ids.begin() + to);
