@@ -10,6 +10,7 @@ add_library(hitmm_core STATIC
   core/tensor_checks.cpp
   core/json_fields.cpp
   core/parallel.cpp
+  core/text_lines.cpp
 )
 target_include_directories(hitmm_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

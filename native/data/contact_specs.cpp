@@ -11,6 +11,7 @@
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/core/atomic_file.h"
 #include "hitmm/core/errors.h"
+#include "hitmm/core/text_lines.h"
 #include "hitmm/motion/skeleton.h"
 
 namespace hitmm {
@@ -19,24 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> split_tabs(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, '\t')) out.push_back(cell);
-  return out;
-}
-
 // Non-empty lines of a file, without a trailing '\r'.
-std::vector<std::string> lines_of(const std::string& path) {
-  std::vector<std::string> out;
-  std::istringstream in(read_file(path));
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (!line.empty()) out.push_back(line);
-  }
-  return out;
-}
+std::vector<std::string> lines_of(const std::string& path) { return nonempty_lines(read_file(path)); }
 
 int64_t parse_integer(const std::string& cell, const std::string& path, const std::string& line) {
   size_t used = 0;

@@ -13,6 +13,7 @@
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/core/atomic_file.h"
 #include "hitmm/core/errors.h"
+#include "hitmm/core/text_lines.h"
 #include "hitmm/motion/skeleton.h"
 #include "hitmm/core/tensor_checks.h"
 #include "synth_captions.h"
@@ -267,16 +268,6 @@ ModifierCheck compare(const std::string& modifier, const std::string& measure, c
   return c;
 }
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (!line.empty()) out.push_back(line);
-  }
-  return out;
-}
-
 }  // namespace
 
 std::vector<ModifierClip> load_modifier_clips(const std::string& root, const std::string& captions,
@@ -286,7 +277,7 @@ std::vector<ModifierClip> load_modifier_clips(const std::string& root, const std
   if (!fs::exists(kinds_path)) throw IoError(kinds_path.string() + ": missing (the bench needs each clip's kind)");
   std::map<std::string, std::string> kind_of;
   std::vector<std::string> order;
-  for (const auto& line : lines_of(read_file(kinds_path.string()))) {
+  for (const auto& line : nonempty_lines(read_file(kinds_path.string()))) {
     const size_t tab = line.find('\t');
     if (tab == std::string::npos) throw FormatError(kinds_path.string() + ": expected id<TAB>kind, got '" + line + "'");
     kind_of[line.substr(0, tab)] = line.substr(tab + 1);
