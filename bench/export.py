@@ -74,7 +74,7 @@ def main():
     median = {name: statistics.median(v) for name, v in runs.items()}
     both_files, both_built = zip(*inside["fbx_and_glb"])
     result = {
-        "what": "hitmm export of a 4 s interaction (121 frames, two built characters with skins), wall time "
+        "what": "hitmm export of a 4 s interaction (120 frames, two built characters with skins), wall time "
                 "of the whole command, median of repeats",
         "command": "/usr/bin/python3 bench/export.py --repeats %d" % args.repeats,
         "interaction": f"hitmm generate --text '{TEXT}' --seconds 4 --seed 1",
