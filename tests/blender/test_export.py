@@ -5,7 +5,9 @@ On the built characters every one of the 22 joints is a bone head (bone j of the
 starts at joint j), so the comparison takes all 22 heads. Measured (max over frames, joints and
 persons): see ROUND_TRIP_M. Runs `hitmm export` (HITMM_CLI, else build/hitmm) and a second
 Blender per import (tests/blender/import_joints.py)."""
+import atexit
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -27,7 +29,9 @@ def cli():
 
 
 def workdir():
-    return tempfile.mkdtemp(prefix="hitmm_export_")
+    path = tempfile.mkdtemp(prefix="hitmm_export_")
+    atexit.register(shutil.rmtree, path, True)
+    return path
 
 
 def run_export(*args, expect=0):
