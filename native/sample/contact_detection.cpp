@@ -64,7 +64,8 @@ void pair_windows(const Positions& P, const RefineOptions& o, ContactKind kind, 
   for (int64_t t = 0; t < T; ++t) {
     const int64_t lo = std::max<int64_t>(t - 1, 0), hi = std::min(t + 1, T - 1);
     const double speed = refine::norm(rel[hi] - rel[lo]) / static_cast<double>(std::max<int64_t>(hi - lo, 1));
-    close[t] = gap[t] < o.reach_m && speed < o.slow_m_per_frame;
+    const double reach = kind == ContactKind::chest_chest ? o.chest_reach_m : o.reach_m;
+    close[t] = gap[t] < reach && speed < o.slow_m_per_frame;
   }
   int64_t t = 0;
   while (t < T) {
@@ -118,6 +119,7 @@ bool shares_wrist(const ContactWindow& a, const ContactWindow& b) {
 void RefineOptions::validate(int64_t n_frames) const {
   auto bad = [](const std::string& what) { throw InvalidArgument("refine options: " + what); };
   if (!(reach_m > 0 && reach_m <= 2)) bad("reach_m must be in (0, 2] m");
+  if (!(chest_reach_m > 0 && chest_reach_m <= 2)) bad("chest_reach_m must be in (0, 2] m");
   if (!(slow_m_per_frame > 0 && slow_m_per_frame <= 1)) bad("slow_m_per_frame must be in (0, 1] m/frame");
   if (!(approach_m >= 0 && approach_m <= 2)) bad("approach_m must be in [0, 2] m");
   if (approach_frames < 0 || approach_frames > 1000) bad("approach_frames must be in [0, 1000]");

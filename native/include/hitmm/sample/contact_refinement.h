@@ -29,6 +29,8 @@ namespace hitmm {
 
 struct RefineOptions {
   double reach_m = 0.30;            // a pair's gap must come within this for a contact
+  double chest_reach_m = 0.20;      // the same for chest to chest (chests within 0.46 m): two people
+                                    // face to face at talking distance have chests ~0.5 m apart
   double slow_m_per_frame = 0.02;   // and their relative speed stay below this (0.6 m/s at 30 fps)
   double approach_m = 0.05;         // the gap shrank at least this much before the window
   int64_t approach_frames = 30;     // looking back this many frames
