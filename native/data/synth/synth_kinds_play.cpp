@@ -182,7 +182,7 @@ void kind_tag(Scene& s) {
   s.b.look_w = Curve(0.0);
   const int shoulder_b = shoulder_joint(ha);
   const V3 cb = stance_centre(s.b);
-  const V3 behind = cb - yaw_forward(s.b.stance_yaw) * (0.5 * s.a.body.scale) +
+  const V3 behind = cb - yaw_forward(s.b.stance_yaw) * (0.55 * s.a.body.scale) +
                     yaw_left(s.b.stance_yaw) * (side_sign(ha) * 0.12);
   Gait run = Gait::run(r);
   run.step = uniform(r, 0.6, 0.75);
@@ -205,7 +205,7 @@ void kind_tag(Scene& s) {
   const double turned = walk_to(s.a, touch_end + 2, ca, s.a.stance_yaw + 0.999 * kPi, turn);
   const double fled = walk_to(s.a, turned, ca + yaw_forward(away) * uniform(r, 3.0, 4.0), away, run);
   for (Arm& a_arm : s.a.arms) arm_to(a_arm, turned, turned + 8, pose::run);
-  const double notice = s.react(touch, 6, 12);
+  const double notice = s.react(touch, 10, 16);
   s.b.look_w.move(notice, notice + 8, 0.7);
   const double b_turned = walk_to(s.b, notice, cb, s.b.stance_yaw - 0.999 * kPi, turn);
   Gait chase = Gait::run(r);

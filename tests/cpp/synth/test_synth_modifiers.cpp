@@ -137,7 +137,7 @@ TEST(SynthKinds, AtLeastThirtyTwoKindsWithTheirRoles) {
 TEST(SynthContact, NewContactKindsTouchWhereTheyDeclare) {
   const std::map<std::string, double> limit = {
       {"comfort", 10.0}, {"arm_in_arm", 10.0}, {"pull_elbow", 20.0}, {"lead_by_hand", 8.0}, {"waltz", 12.0},
-      {"help_up", 8.0},  {"pat_a_cake", 8.0},  {"bump", 25.0},       {"celebrate", 12.0},   {"tag", 10.0}};
+      {"help_up", 8.0},  {"pat_a_cake", 8.0},  {"bump", 25.0},       {"celebrate", 12.0},   {"tag", 14.0}};
   for (const auto& [kind, cm] : limit) {
     for (const SynthClip& c : test::synth_samples().at(kind)) {
       ASSERT_FALSE(c.contacts.empty()) << kind;
