@@ -14,6 +14,7 @@
 #include "hitmm/core/errors.h"
 #include "hitmm/eval/contact_benchmark.h"
 #include "hitmm/eval/generation_benchmark.h"
+#include "hitmm/sample/model_dir.h"
 #include "hitmm/sample/pipeline.h"
 #include "hitmm/text/lexical_front_end.h"
 #include "hitmm/train/training_benchmark.h"

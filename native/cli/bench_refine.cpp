@@ -19,6 +19,7 @@
 #include "hitmm/core/runtime.h"
 #include "hitmm/motion/skeleton.h"
 #include "hitmm/sample/contact_refinement.h"
+#include "hitmm/sample/model_dir.h"
 #include "hitmm/sample/pipeline.h"
 
 namespace hitmm::cli {

@@ -18,6 +18,7 @@
 #include "hitmm/eval/evaluation.h"
 #include "hitmm/eval/evaluator.h"
 #include "hitmm/eval/evaluator_trainer.h"
+#include "hitmm/sample/model_dir.h"
 #include "hitmm/sample/pipeline.h"
 
 namespace hitmm::evaluation {

@@ -1,4 +1,5 @@
 #include "hitmm/sample/pipeline.h"
+#include "hitmm/text/lexical_front_end.h"
 
 #include <ATen/ATen.h>
 #include <c10/core/InferenceMode.h>

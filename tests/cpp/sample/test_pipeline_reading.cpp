@@ -12,6 +12,7 @@
 
 #include "hitmm/core/errors.h"
 #include "hitmm/sample/pipeline.h"
+#include "hitmm/text/lexical_front_end.h"
 #include "hitmm/text/wordnet.h"
 #include "tiny_model.h"
 
