@@ -1,5 +1,7 @@
 #include "hitmm/text/text_config.h"
 
+#include <cmath>
+
 #include "hitmm/core/json_fields.h"
 #include "hitmm/text/vocabulary.h"
 
@@ -22,7 +24,10 @@ void TextEncoderConfig::validate() const {
   }
   check_int(what, ffn_width, 1, 65536, "ffn_width");
   check_int(what, max_tokens, 2, kMaxTokensLimit, "max_tokens");
-  check_real(what, dropout, 0.0, 1.0, "dropout", false, true);
+  if (!std::isfinite(dropout) || dropout < 0.0 || dropout >= 1.0) {
+    throw InvalidArgument(std::string(what) + ": dropout = " + std::to_string(dropout) +
+                          " is outside the allowed range [0, 1)");
+  }
   if (pooling != "mean" && pooling != "cls") {
     throw InvalidArgument(std::string(what) + ": pooling = \"" + pooling +
                           "\" is not allowed: use \"mean\" or \"cls\"");
