@@ -36,8 +36,8 @@ TEST(EvaluatorConfig, JsonRoundTripAndRefusals) {
   EXPECT_EQ(back.width, c.width);
   EXPECT_EQ(back.embed_dims, c.embed_dims);
   test::expect_error<FormatError>([] { EvaluatorConfig::from_json(R"({"widht": 3})", "cfg.json"); }, {"cfg.json", "widht"});
-  test::expect_error<InvalidArgument>([] { EvaluatorConfig::from_json(R"({"width": 0})", "cfg.json"); },
-                                      {"width", "[1, 4096]"});
+  test::expect_error<FormatError>([] { EvaluatorConfig::from_json(R"({"width": 0})", "cfg.json"); },
+                                  {"cfg.json", "width", "[1, 4096]"});
 }
 
 TEST(EvaluatorFeatures, BothPersonsWithoutFootContacts) {
