@@ -111,17 +111,24 @@ def test_the_gil_is_released_and_threads_agree_with_sequential_calls(model):
     assert len(ticks) > 5  # Python kept running while the model did
 
 
-def test_refine_false_gives_the_decoded_motion_and_refinement_closes_the_hands(model):
+def test_refine_false_gives_the_decoded_motion_and_refinement_locks_planted_feet(model):
     text = "two people shake hands"
     refined = [model.generate(text, seconds=4, seed=s) for s in range(3)]
     raw = [model.generate(text, seconds=4, seed=s, refine=False) for s in range(3)]
-    hands = lambda x: np.linalg.norm(x.joints[0, :, 21] - x.joints[1, :, 21], axis=-1).min()  # right wrists
+    feet = [7, 10, 8, 11]  # the contact flags' joints: l_ankle, l_foot, r_ankle, r_foot
+
+    def slide(x, flags):  # mean step of a foot joint while its flag is set on both frames
+        steps = np.linalg.norm(np.diff(x.joints[:, :, feet], axis=1), axis=-1)  # [2, T-1, 4]
+        planted = (flags[:, 1:] > 0.5) & (flags[:, :-1] > 0.5)
+        return steps[planted].mean()
     parents = hitmm.joint_parents
     for a, b in zip(raw, refined):
         assert a.joints.shape == b.joints.shape
         bones = lambda x: np.linalg.norm(x.joints[:, :, 1:] - x.joints[:, :, parents[1:]], axis=-1)
         np.testing.assert_allclose(bones(b), bones(a), atol=1e-5)  # refinement keeps every bone length
-    assert any(hands(b) < hands(a) - 0.01 for a, b in zip(raw, refined))
+    # The bundled model's hands stay beyond the stage's reach (docs/generation.md), so what it
+    # changes here is the planted feet: they slide less where the decoded motion flags them.
+    assert all(slide(b, a.contacts) < slide(a, a.contacts) for a, b in zip(raw, refined))
     assert np.array_equal(model.generate(text, seconds=4, seed=0, refine=False).joints, raw[0].joints)
     source = raw[0]
     edited = model.edit(source, "two people hug", 30, 90, persons="second", seed=1, refine=False)
