@@ -39,6 +39,9 @@ void let_go(Arm& arm, double t0, double t1);
 V3 live_meeting_point(const Scene& s, int side_a, int side_b, double height, int t);
 // Looks blend from the default (the other's head) toward `target` on the window's ramps.
 void look_toward(Person& p, const Person& other, V3 target, double t0, double t1, double t2, double t3);
+// After a fight exchange: both persons ease their arms to rest and stand up out of the crouch
+// from `relax` on (the passive one 3 frames later); the action ends 20 frames after it.
+void relax_after_exchange(Scene& s, double relax);
 // The smallest distance between the two roots over the planned motion (plans copies).
 double min_root_distance(const Scene& s, int frames);
 

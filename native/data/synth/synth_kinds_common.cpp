@@ -89,4 +89,14 @@ double strike(Person& att, const Person& def, int side, double tp, bool blocked,
   return back + 12;
 }
 
+void relax_after_exchange(Scene& s, double relax) {
+  for (int k = 0; k < 2; ++k) {
+    arm_to(s.a.arms[k], relax, relax + 15, rest_pose(s.a.arms[k]));
+    arm_to(s.b.arms[k], relax + 3, relax + 18, rest_pose(s.b.arms[k]));
+  }
+  s.a.crouch.move(relax, relax + 15, 0.0);
+  s.b.crouch.move(relax + 3, relax + 18, 0.0);
+  s.end = relax + 20;
+}
+
 }  // namespace hitmm::synth

@@ -96,13 +96,7 @@ void kind_punch(Scene& s) {
   }
   if (block) arm_to(s.b.arms[near], back + 4, back + 14, pose::guard);
   const double relax = back + uniform(r, 20, 35);
-  for (int k = 0; k < 2; ++k) {
-    arm_to(s.a.arms[k], relax, relax + 15, rest_pose(s.a.arms[k]));
-    arm_to(s.b.arms[k], relax + 3, relax + 18, rest_pose(s.b.arms[k]));
-  }
-  s.a.crouch.move(relax, relax + 15, 0.0);
-  s.b.crouch.move(relax + 3, relax + 18, 0.0);
-  s.end = relax + 20;
+  relax_after_exchange(s, relax);
 }
 
 void kind_kick(Scene& s) {

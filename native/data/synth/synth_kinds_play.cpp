@@ -96,13 +96,7 @@ void kind_fight(Scene& s) {
   const double back2 = strike(s.b, s.a, s.facts.other_hand, tc, s.facts.variant == 0, r);
   if (s.facts.variant == 0) arm_to(s.a.arms[near_a], back2 - 6, back2 + 2, pose::guard);
   const double relax = back2 + uniform(r, 15, 30);
-  for (int k = 0; k < 2; ++k) {
-    arm_to(s.a.arms[k], relax, relax + 15, rest_pose(s.a.arms[k]));
-    arm_to(s.b.arms[k], relax + 3, relax + 18, rest_pose(s.b.arms[k]));
-  }
-  s.a.crouch.move(relax, relax + 15, 0.0);
-  s.b.crouch.move(relax + 3, relax + 18, 0.0);
-  s.end = relax + 20;
+  relax_after_exchange(s, relax);
 }
 
 void kind_celebrate(Scene& s) {
