@@ -1,13 +1,19 @@
 // hitmm generate / hitmm edit: the Pipeline from the command line.
+#include <ATen/ATen.h>
+
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include "commands.h"
 #include "hitmm/core/errors.h"
+#include "hitmm/data/interaction_accuracy.h"
 #include "hitmm/motion/interaction_io.h"
+#include "hitmm/motion/skeleton.h"
 #include "hitmm/motion/npy.h"
 #include "hitmm/sample/pipeline.h"
+#include "hitmm/sample/sequence.h"
 
 namespace hitmm::cli {
 
@@ -59,6 +65,11 @@ void report(const GenerateResult& r, const std::string& out, double seconds) {
       std::cout << "wrote " << f << " (" << inter.n_frames() << " frames, "
                 << inter.n_frames() / inter.fps << " s)\n";
     }
+    const ClosestHands hands = closest_hands(inter.joints);
+    std::printf("  hands closest: %.1f cm (person 1 %s, person 2 %s, frame %lld); pelvis distance median %.2f m\n",
+                100.0 * hands.distance_m, joint_names[static_cast<size_t>(hands.joint_a)],
+                joint_names[static_cast<size_t>(hands.joint_b)], static_cast<long long>(hands.frame),
+                pelvis_distances(inter.joints).median().item<double>());
   }
   std::cout << "in " << seconds << " s\n";
 }
@@ -86,13 +97,62 @@ void add_sampling_options(CLI::App& cmd, SamplingOptions& s) {
       ->capture_default_str();
 }
 
+// The arguments of a sequence: --text A --then B ... with --seconds once (every segment) or once per
+// segment, or --timeline FILE.
+struct SequenceArgs {
+  std::vector<std::string> then;
+  std::vector<double> seconds;
+  std::string timeline;
+  bool any() const { return !then.empty() || !timeline.empty(); }
+};
+
+SequenceOptions sequence_options(const GenerateOptions& o, const SequenceArgs& a) {
+  SequenceOptions s;
+  s.seed = o.seed;
+  s.wordnet = o.wordnet;
+  s.sampling = o.sampling;
+  s.refine = o.refine;
+  if (!a.timeline.empty()) {
+    if (!o.text.empty() || !a.then.empty() || !a.seconds.empty()) {
+      throw InvalidArgument("--timeline gives every segment: leave out --text, --then and --seconds");
+    }
+    s.segments = read_timeline(a.timeline);
+    return s;
+  }
+  std::vector<std::string> texts{o.text};
+  texts.insert(texts.end(), a.then.begin(), a.then.end());
+  if (a.seconds.size() > 1 && a.seconds.size() != texts.size()) {
+    throw InvalidArgument("--seconds is given " + std::to_string(a.seconds.size()) + " times for " +
+                          std::to_string(texts.size()) + " segments: give it once (every segment) or once per segment");
+  }
+  for (size_t i = 0; i < texts.size(); ++i) {
+    SequenceSegment seg;
+    seg.text = texts[i];
+    if (!a.seconds.empty()) seg.seconds = a.seconds.size() == 1 ? a.seconds[0] : a.seconds[i];
+    s.segments.push_back(seg);
+  }
+  return s;
+}
+
+void report_sequence(const GenerateResult& r, const std::string& out, double seconds) {
+  report(r, out, seconds);
+  for (const auto& s : r.interactions.front().segments) {
+    std::cout << "  segment frames [" << s.first << ", " << s.end << ") " << s.persons << ": " << s.text << "\n";
+  }
+}
+
 void add_generate_command(CLI::App& app) {
   auto o = std::make_shared<GenerateOptions>();
+  auto seq = std::make_shared<SequenceArgs>();
   auto model = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
-  auto* cmd = app.add_subcommand("generate", "a two-person interaction from a sentence");
-  cmd->add_option("--text", o->text, "what the two people do")->required();
-  auto* seconds = cmd->add_option("--seconds", o->seconds, "duration (default: estimated from the text)");
+  auto* cmd = app.add_subcommand("generate", "a two-person interaction from a sentence, or from a sequence of them");
+  cmd->add_option("--text", o->text, "what the two people do (the first segment of a sequence)");
+  cmd->add_option("--then", seq->then, "what they do next, on the same timeline (repeatable)");
+  cmd->add_option("--timeline", seq->timeline,
+                  "a sequence from a JSON file: [{\"text\", \"seconds\", \"persons\": both|first|second}]");
+  auto* seconds = cmd->add_option("--seconds", seq->seconds,
+                                  "duration (default: estimated from the text); with --then once, or once per segment");
   cmd->add_option("--frames", o->frames, "duration in frames at 30 fps")->excludes(seconds);
   cmd->add_option("--seed", o->seed, "the same seed gives the same interaction")->capture_default_str();
   cmd->add_option("--variations", o->variations, "how many interactions [1, 64]")->capture_default_str();
@@ -102,10 +162,24 @@ void add_generate_command(CLI::App& app) {
   add_sampling_options(*cmd, o->sampling);
   auto no_refine = std::make_shared<bool>(false);
   cmd->add_flag("--no-refine", *no_refine, "leave out the contact refinement (hands closed by IK, feet locked)");
-  cmd->callback([o, model, out, no_refine] {
+  cmd->callback([o, seq, model, out, no_refine] {
     run_guarded("generate", [&] {
       check_out(*out);
       o->refine = !*no_refine;
+      if (seq->any()) {
+        if (o->frames != 0 || o->variations != 1) {
+          throw InvalidArgument("a sequence (--then, --timeline) takes --seconds, not --frames or --variations");
+        }
+        const auto options = sequence_options(*o, *seq);
+        const auto t0 = std::chrono::steady_clock::now();
+        auto pipeline = Pipeline::load(*model);
+        options.validate(pipeline);
+        report_sequence(generate_sequence(pipeline, options), *out, seconds_since(t0));
+        return;
+      }
+      if (o->text.empty()) throw InvalidArgument("--text is required (or --timeline FILE)");
+      if (seq->seconds.size() > 1) throw InvalidArgument("--seconds is given more than once without --then");
+      if (!seq->seconds.empty()) o->seconds = seq->seconds[0];
       const auto t0 = std::chrono::steady_clock::now();
       auto pipeline = Pipeline::load(*model);
       report(pipeline.generate(*o), *out, seconds_since(t0));

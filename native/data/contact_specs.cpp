@@ -62,6 +62,7 @@ using PairKey = std::pair<int, int>;
 // What one kind's clips show, before it becomes a spec.
 struct KindSamples {
   std::map<PairKey, std::vector<double>> heights;    // contact-point heights over contact frames
+  std::map<PairKey, std::vector<double>> gaps;       // joint-to-joint distances over contact frames
   std::map<PairKey, std::vector<double>> durations;  // frames per clip
   std::map<std::vector<PairKey>, int64_t> patterns;
   std::vector<double> onsets, pelvis;
@@ -80,6 +81,10 @@ void add_clip(KindSamples& k, const at::Tensor& joints, const std::vector<Contac
                       y[1].select(1, r.joint_b).slice(0, r.first, last + 1)) * 0.5;  // [n]
     auto& h = k.heights[{r.joint_a, r.joint_b}];
     h.insert(h.end(), mid.data_ptr<double>(), mid.data_ptr<double>() + mid.numel());
+    const auto gap = (j[0].select(1, r.joint_a).slice(0, r.first, last + 1) -
+                      j[1].select(1, r.joint_b).slice(0, r.first, last + 1)).norm(2, {1}).contiguous();  // [n]
+    auto& g = k.gaps[{r.joint_a, r.joint_b}];
+    g.insert(g.end(), gap.data_ptr<double>(), gap.data_ptr<double>() + gap.numel());
     frames[{r.joint_a, r.joint_b}] += static_cast<double>(last - r.first + 1);
     first = std::min(first, r.first);
   }
@@ -103,7 +108,7 @@ KindContactSpec make_spec(const std::string& kind, const KindSamples& k) {
     PairSpec p;
     p.joint_a = key.first;
     p.joint_b = key.second;
-    p.touch_m = touch_distance_m(key.first, key.second);
+    p.touch_m = touch_distance_m(key.first, key.second, quantile(k.gaps.at(key), 0.5));
     p.height_lo_m = quantile(heights, 0.05) - height_margin_m;
     p.height_hi_m = quantile(heights, 0.95) + height_margin_m;
     const auto& d = k.durations.at(key);
@@ -144,8 +149,9 @@ bool is_trunk_joint(int joint) {
   }
 }
 
-double touch_distance_m(int joint_a, int joint_b) {
-  return is_trunk_joint(joint_a) && is_trunk_joint(joint_b) ? trunk_touch_m : hand_touch_m;
+double touch_distance_m(int joint_a, int joint_b, double data_gap_m) {
+  const double base = is_trunk_joint(joint_a) && is_trunk_joint(joint_b) ? trunk_touch_m : hand_touch_m;
+  return base + std::min(max_surface_gap_m, std::max(0.0, data_gap_m));
 }
 
 std::string DataKinds::kind(const std::string& id) const {

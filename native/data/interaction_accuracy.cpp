@@ -92,6 +92,21 @@ at::Tensor pelvis_distances(const at::Tensor& joints) {
   return at::linalg_vector_norm(j[0].select(1, pelvis) - j[1].select(1, pelvis), 2, {-1});  // [T]
 }
 
+ClosestHands closest_hands(const at::Tensor& joints) {
+  const auto j = checked_joints(joints, "joints");
+  ClosestHands best;
+  best.distance_m = -1;
+  for (int a : {l_wrist, r_wrist}) {
+    for (int b : {l_wrist, r_wrist}) {
+      const auto d = at::linalg_vector_norm(j[0].select(1, a) - j[1].select(1, b), 2, {-1});  // [T]
+      const int64_t frame = d.argmin().item<int64_t>();
+      const double value = d[frame].item<double>();
+      if (best.distance_m < 0 || value < best.distance_m) best = {value, frame, a, b};
+    }
+  }
+  return best;
+}
+
 at::Tensor facing_angles_deg(const at::Tensor& joints) {
   const auto j = checked_joints(joints, "joints");
   const auto across = j.select(2, r_hip) - j.select(2, l_hip) + j.select(2, r_shoulder) - j.select(2, l_shoulder);

@@ -300,7 +300,8 @@ std::string format_data_stats(const DataStats& s, const std::vector<StatsCheck>&
   if (s.handshake_max_cm >= 0) o << "handshake right-hand distance at contact: max " << s.handshake_max_cm << " cm\n";
   if (!s.accuracy.empty()) {
     o << "\ninteraction accuracy, the ground truth graded against itself (contact: the kind's joints within "
-         "5 cm, 10 cm trunk to trunk, at the kind's height, for half its contact duration):\n"
+         "5 cm (10 cm trunk to trunk) beyond the data's own gap while touching, at the kind's height, for half "
+         "its contact duration):\n"
       << format_accuracy(s.accuracy);
   }
   if (!s.contact_specs.empty()) {

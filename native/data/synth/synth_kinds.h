@@ -53,9 +53,16 @@ inline V3 stance_centre(const Person& p) { return (p.stance[0] + p.stance[1]) * 
 void side_by_side(Scene& s, int side, double gap);
 // A vertical jump from frame t0 (dip, take-off, flight, landing); returns the frame it settles.
 double jump(Person& p, double t0, double height);
-// A punch of `side` from `att` at `def`'s head from frame tp, stopping short when `blocked`;
-// returns the frame the fist is back.
-double strike(Person& att, const Person& def, int side, double tp, bool blocked, Rng& r);
+// A punch of `side` from `att` at `def`'s head from frame tp, stopping short when `blocked`.
+struct Strike {
+  double hit = 0, back = 0;  // the fist arrives at `fist` on frame hit, starts back on frame back
+  double done = 0;           // the frame the fist is back
+  V3 fist;                   // where it stops (world)
+};
+Strike strike(Person& att, const Person& def, int side, double tp, bool blocked, Rng& r);
+// The defender's hand of `def_side` meets the blocked fist of `att_side` from frame `from`, holds
+// it until the fist goes back, and the contact is recorded (person 1's wrist first).
+void block_fist(Scene& s, Person& def, int def_side, int att_side, const Strike& hit, double from);
 
 void kind_handshake(Scene& s);
 void kind_hug(Scene& s);

@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include "hitmm/motion/skeleton.h"
 #include "synth_kinds.h"
 
@@ -76,7 +78,7 @@ double jump(Person& p, double t0, double height) {
   return settle;
 }
 
-double strike(Person& att, const Person& def, int side, double tp, bool blocked, Rng& r) {
+Strike strike(Person& att, const Person& def, int side, double tp, bool blocked, Rng& r) {
   const double hit = tp + uniform(r, 5, 8), back = hit + uniform(r, 3, 6);
   const V3 aim = head_point(def, 0) - V3{0, 0.05, 0};
   const V3 from = normalized(flat(att.root_at(0) - aim));
@@ -86,7 +88,23 @@ double strike(Person& att, const Person& def, int side, double tp, bool blocked,
   grab(fist, tp, hit);
   let_go(fist, back, back + uniform(r, 8, 12));
   att.twist.pulse(tp - 2, hit, back, back + 12, side_sign(side) * -uniform(r, 0.25, 0.4));
-  return back + 12;
+  return {hit, back, back + 12, aim + from * stop};
+}
+
+void block_fist(Scene& s, Person& def, int def_side, int att_side, const Strike& hit, double from) {
+  Arm& guard = def.arms[def_side];
+  const Person& att = &def == &s.b ? s.a : s.b;
+  const bool att_first = (&att == &s.a) == (s.first_realised == 0);
+  const V3 at = hit.fist;
+  const Person* a = &att;
+  const int fist = wrist_joint(att_side);
+  // The fist as realised when the attacker is realised first, else where it was aimed to stop.
+  guard.world = [a, fist, at, att_first](int t) { return att_first ? a->joints[t][fist] : at; };
+  grab(guard, std::min(from, hit.hit - 3), hit.hit);
+  let_go(guard, hit.back, hit.back + 8);
+  const bool def_is_b = &def == &s.b;
+  s.add_contact(wrist_joint(def_is_b ? att_side : def_side), wrist_joint(def_is_b ? def_side : att_side), hit.hit,
+                hit.back);
 }
 
 void relax_after_exchange(Scene& s, double relax) {

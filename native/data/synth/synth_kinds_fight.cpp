@@ -29,6 +29,7 @@ void kind_push(Scene& s) {
     };
     arm_to(arm, ta, ready, ArmPose{0.15, -0.3, 0.45, 0.8, -1.0, -0.2});
     grab(arm, ready, impact);
+    s.add_contact(wrist_joint(side), spine3, impact, impact + 3);
     let_go(arm, impact + 3, impact + uniform(r, 12, 18));
     arm_to(arm, impact + 6, impact + 26, rest_pose(arm));
   }
@@ -75,7 +76,9 @@ void kind_punch(Scene& s) {
   s.b.crouch.move(tr0, tr0 + 10, uniform(r, 0.02, 0.05));
   for (int n = 0; n < punches; ++n) {
     const double tr = n == 0 ? tr0 : s.react(tp, 2, 5);
-    back = strike(s.a, s.b, side, tp, block, r) - 12;
+    const Strike hit = strike(s.a, s.b, side, tp, block, r);
+    back = hit.done - 12;
+    if (block) block_fist(s, s.b, near, side, hit, tr);
     s.a.bend.pulse(tp, tp + 6, back, back + 10, s.amp(0.04, 0.16));
     if (block) {
       s.b.bend.pulse(tr, tr + 5, back, back + 8, 0.08);

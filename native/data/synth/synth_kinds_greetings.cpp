@@ -85,6 +85,12 @@ void kind_hug(Scene& s) {
       arm_to(arm, 0.5 * (t0 + t1), t1, ArmPose{0.3, over ? -0.05 : -0.45, 0.6, 1.0, over ? 0.4 : -0.2, 0.0});
       grab(arm, 0.5 * (t0 + t1), t1);
       const double release = tr + (who == 0 ? 0 : uniform(r, 2, 6));
+      // The hand on the other's upper back (person 1's joint first in a contact row).
+      if (who == 0) {
+        s.add_contact(wrist(side), spine3, t1, release);
+      } else {
+        s.add_contact(spine3, wrist(side), t1, release);
+      }
       let_go(arm, release, release + 18);
       arm_to(arm, release, release + 24, rest_pose(arm));
     }

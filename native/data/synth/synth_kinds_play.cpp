@@ -81,7 +81,9 @@ void kind_fight(Scene& s) {
   const int near_b = 1 - s.facts.hand;
   const double tr = s.react(tp, 2, 4);
   arm_to(s.b.arms[near_b], tr, tr + 6, pose::block);
-  const double back = strike(s.a, s.b, s.facts.hand, tp, true, r);
+  const Strike first = strike(s.a, s.b, s.facts.hand, tp, true, r);
+  block_fist(s, s.b, near_b, s.facts.hand, first, tr);
+  const double back = first.done;
   arm_to(s.b.arms[near_b], back - 6, back + 2, pose::guard);
   const double tc = back + uniform(r, 0, 6);
   const int near_a = 1 - s.facts.other_hand;
@@ -93,7 +95,9 @@ void kind_fight(Scene& s) {
     s.a.bend.pulse(ra, ra + 6, ra + 14, ra + 24, -uniform(r, 0.25, 0.35));
     s.a.shift_fwd.pulse(ra, ra + 6, ra + 14, ra + 24, -0.06);
   }
-  const double back2 = strike(s.b, s.a, s.facts.other_hand, tc, s.facts.variant == 0, r);
+  const Strike counter = strike(s.b, s.a, s.facts.other_hand, tc, s.facts.variant == 0, r);
+  if (s.facts.variant == 0) block_fist(s, s.a, near_a, s.facts.other_hand, counter, ra);
+  const double back2 = counter.done;
   if (s.facts.variant == 0) arm_to(s.a.arms[near_a], back2 - 6, back2 + 2, pose::guard);
   const double relax = back2 + uniform(r, 15, 30);
   relax_after_exchange(s, relax);

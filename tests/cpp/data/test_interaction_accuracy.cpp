@@ -188,5 +188,26 @@ TEST(InteractionAccuracy, BadJointsAreRefused) {
                                       {"nothing", "no patterns"});
 }
 
+// Touching bodies meet at their surfaces: the data's own gap while touching (a wrist on a chest
+// 12 cm from the chest's joint) is added to 5 cm (10 cm trunk to trunk), at most 25 cm of it.
+TEST(InteractionAccuracy, TouchDistanceAddsTheDatasSurfaceGap) {
+  EXPECT_DOUBLE_EQ(touch_distance_m(r_wrist, r_wrist), 0.05);
+  EXPECT_NEAR(touch_distance_m(r_wrist, spine3, 0.12), 0.17, 1e-12);
+  EXPECT_NEAR(touch_distance_m(spine3, spine3, 0.15), 0.25, 1e-12);
+  EXPECT_NEAR(touch_distance_m(r_wrist, spine3, 0.9), 0.05 + max_surface_gap_m, 1e-12);
+  EXPECT_DOUBLE_EQ(touch_distance_m(r_wrist, r_wrist, -0.01), 0.05);
+  // Derived from the handshake folder, whose right hands meet exactly: the plain 5 cm.
+  EXPECT_NEAR(handshake().pairs.at(0).touch_m, 0.05, 1e-6);
+}
+
+TEST(InteractionAccuracy, ClosestHandsFindsTheFrameAndTheWrists) {
+  const auto joints = test::hands_meet(test::face_to_face(40), 12, 13, 1.0, 0.03);
+  const ClosestHands c = closest_hands(joints);
+  EXPECT_NEAR(c.distance_m, 0.03, 1e-5);
+  EXPECT_EQ(c.frame, 12);
+  EXPECT_EQ(c.joint_a, r_wrist);
+  EXPECT_EQ(c.joint_b, r_wrist);
+}
+
 }  // namespace
 }  // namespace hitmm

@@ -8,7 +8,10 @@
 //              dancing holding hands: {r_wrist-l_wrist, l_wrist-r_wrist}; a kind done with either
 //              hand has one pattern per hand), each with how many clips show it;
 //   per pair   the distance under which the pair counts as touching (touch_distance_m: 5 cm,
-//              10 cm when both joints are trunk joints), the height range of the contact point
+//              10 cm when both joints are trunk joints; plus the data's median distance of the
+//              pair while touching: 0 where hands meet hands, the body's thickness where a hand
+//              lies on a chest, a shoulder or an elbow, since touching bodies meet at their
+//              surfaces, not at the joint centres inside them), the height range of the contact point
 //              (the midpoint of the two joints; the data's 5th-95th percentile over the contact
 //              frames, widened by height_margin_m each side) and the frames it must touch for
 //              (half the median contact duration of the pair in the data, at least one).
@@ -27,7 +30,10 @@ namespace hitmm {
 bool is_trunk_joint(int joint);
 constexpr double hand_touch_m = 0.05;   // a pair with at least one non-trunk joint
 constexpr double trunk_touch_m = 0.10;  // a pair of two trunk joints
-double touch_distance_m(int joint_a, int joint_b);
+constexpr double max_surface_gap_m = 0.25;  // the most a surface gap can add
+// The pair's touching distance: 5 cm (10 cm trunk to trunk) plus data_gap_m, the data's median
+// joint distance over its contact frames, clamped to [0, max_surface_gap_m].
+double touch_distance_m(int joint_a, int joint_b, double data_gap_m = 0.0);
 constexpr double height_margin_m = 0.05;
 
 // One row of contacts.tsv.

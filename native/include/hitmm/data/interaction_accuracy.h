@@ -38,6 +38,14 @@ constexpr double trunk_overlap_m = 0.2;
 double trunk_overlap_fraction(const at::Tensor& joints, double closer_than_m = trunk_overlap_m);
 // Pelvis-to-pelvis distance per frame: joints [2, T, 22, 3] -> [T] (double).
 at::Tensor pelvis_distances(const at::Tensor& joints);
+// The closest the two persons' hands come: over frames and the four wrist pairs (person 1's
+// l_wrist / r_wrist to person 2's), the smallest distance, its frame and joints.
+struct ClosestHands {
+  double distance_m = 0;
+  int64_t frame = 0;
+  int joint_a = 0, joint_b = 0;  // person 1's wrist, person 2's wrist
+};
+ClosestHands closest_hands(const at::Tensor& joints);  // joints [2, T, 22, 3], T >= 1
 // Facing angle in degrees per person and frame: joints [2, T, 22, 3] -> [2, T] (double).
 at::Tensor facing_angles_deg(const at::Tensor& joints);
 
