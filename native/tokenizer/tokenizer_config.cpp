@@ -37,6 +37,7 @@ void LossConfig::validate() const {
   check_real(what, foot_contact, 0.0, 1e6, "loss.foot_contact");
   check_real(what, bone_length, 0.0, 1e6, "loss.bone_length");
   check_real(what, trajectory, 0.0, 1e6, "loss.trajectory");
+  check_real(what, hands, 0.0, 1e6, "loss.hands");
 }
 
 void TokenizerConfig::validate() const {
@@ -70,7 +71,8 @@ std::string TokenizerConfig::to_json() const {
                {"velocity", loss.velocity},
                {"foot_contact", loss.foot_contact},
                {"bone_length", loss.bone_length},
-               {"trajectory", loss.trajectory}};
+               {"trajectory", loss.trajectory},
+               {"hands", loss.hands}};
   return j.dump();
 }
 
@@ -102,6 +104,7 @@ TokenizerConfig TokenizerConfig::from_json(const std::string& text,
       r.real("foot_contact", c.loss.foot_contact);
       r.real("bone_length", c.loss.bone_length);
       r.real("trajectory", c.loss.trajectory);
+      r.real("hands", c.loss.hands);
     });
   });
 }
@@ -125,10 +128,12 @@ TokenizerConfig TokenizerConfig::paper() {
 // and OMP_WAIT_POLICY=PASSIVE (40 windows/s with 2 spinning OpenMP threads under that load);
 // the paper config ran at 15-17 windows/s. At ~170 windows/s, 60 minutes is ~610k windows, i.e.
 // ~9.5k steps of batch 64 (an idle machine should do better). Width 96 / depth 2 is ~1.4x faster,
-// width 192 ~1.5x slower.
+// width 192 ~1.5x slower. The hands term asks for the wrists, which touch, in centimetres; the
+// anchored space lost 21 cm of where the bodies stand (bench/results/representation.md).
 TokenizerConfig TokenizerConfig::default_config() {
   TokenizerConfig c;
   c.name = "default";
+  c.loss.hands = 0.05;
   c.conv.width = 128;
   c.conv.down_t = 2;
   c.conv.depth = 3;

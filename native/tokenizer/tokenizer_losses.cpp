@@ -13,6 +13,7 @@ namespace {
 
 constexpr int n_position_dims = 3 * n_joints;
 const std::vector<int64_t> foot_joints = {l_ankle, l_foot, r_ankle, r_foot};
+const std::vector<int64_t> hand_joints = {l_wrist, r_wrist};
 
 at::Tensor masked_mean(const at::Tensor& values, const at::Tensor& weights, const WeightTotal& total) {
   auto denominator = total ? total(weights.sum().detach()) : weights.sum();
@@ -46,6 +47,7 @@ std::vector<std::pair<std::string, double>> TokenizerLosses::values() const {
           {"foot_contact", foot_contact.item<double>()},
           {"bone_length", bone_length.item<double>()},
           {"trajectory", trajectory.item<double>()},
+          {"hands", hands.item<double>()},
           {"total", total.item<double>()}};
 }
 
@@ -118,9 +120,14 @@ TokenizerLosses tokenizer_losses(const at::Tensor& prediction, const at::Tensor&
                   pos_scale;  // [B, T, 2]
   out.trajectory = masked_mean(traj_err, m.expand_as(traj_err), total);
 
+  auto hands = at::tensor(hand_joints, at::kLong);
+  auto hand_err = (pred_pos.index_select(2, hands) - gt_pos.index_select(2, hands)).abs() / pos_scale;  // [B, T, 2, 3]
+  out.hands = masked_mean(hand_err, m.unsqueeze(-1).expand_as(hand_err), total);
+
   out.total = weights.reconstruction * out.reconstruction + weights.commitment * out.commitment +
               weights.velocity * out.velocity + weights.foot_contact * out.foot_contact +
-              weights.bone_length * out.bone_length + weights.trajectory * out.trajectory;
+              weights.bone_length * out.bone_length + weights.trajectory * out.trajectory +
+              weights.hands * out.hands;
   return out;
 }
 

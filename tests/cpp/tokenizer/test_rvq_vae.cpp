@@ -100,17 +100,17 @@ TEST(Tokenizer, ForwardReturnsReconstructionTokensAndNamedLosses) {
   EXPECT_TRUE(out.tokens[1].narrow(0, 3, 2).eq(-1).all().item<bool>());
   EXPECT_EQ(out.n_active_layers, 3);
   auto values = out.losses.values();
-  ASSERT_EQ(values.size(), 7u);
+  ASSERT_EQ(values.size(), 8u);
   double weighted = 0;
   const auto& w = model->config().loss;
   const double weights[] = {w.reconstruction, w.commitment, w.velocity, w.foot_contact,
-                            w.bone_length, w.trajectory};
-  for (size_t i = 0; i < 6; ++i) {
+                            w.bone_length, w.trajectory, w.hands};
+  for (size_t i = 0; i < 7; ++i) {
     EXPECT_TRUE(std::isfinite(values[i].second)) << values[i].first;
     EXPECT_GE(values[i].second, 0.0) << values[i].first;
     weighted += weights[i] * values[i].second;
   }
-  EXPECT_NEAR(values[6].second, weighted, 1e-4 * std::max(1.0, weighted));
+  EXPECT_NEAR(values[7].second, weighted, 1e-4 * std::max(1.0, weighted));
   out.losses.total.backward();
   for (const auto& p : model->parameters()) ASSERT_TRUE(p.grad().defined());
 }
@@ -125,6 +125,7 @@ TEST(Tokenizer, LossesVanishForAPerfectPredictionAndPenaliseFootSliding) {
   EXPECT_NEAR(perfect.velocity.item<double>(), 0.0, 1e-6);
   EXPECT_NEAR(perfect.bone_length.item<double>(), 0.0, 1e-6);
   EXPECT_NEAR(perfect.trajectory.item<double>(), 0.0, 1e-6);
+  EXPECT_NEAR(perfect.hands.item<double>(), 0.0, 1e-6);
   // Every frame in contact: sliding the left foot along x raises the foot-contact term.
   auto raw = batch.normalizer.denormalize(batch.features);
   raw.narrow(-1, 258, 4).fill_(1.0);
@@ -136,6 +137,23 @@ TEST(Tokenizer, LossesVanishForAPerfectPredictionAndPenaliseFootSliding) {
       tokenizer_losses(batch.normalizer.normalize(sliding), target, zero, mean, std, LossConfig());
   EXPECT_GT(slid.foot_contact.item<double>(), still.foot_contact.item<double>() + 0.01);
   EXPECT_GT(slid.velocity.item<double>(), 0.0);
+}
+
+// The hands term sees a wrist that is off by 5 cm, and only a wrist: moving a knee leaves it at 0.
+TEST(Tokenizer, HandsTermMeasuresTheWristsOnly) {
+  auto batch = feature_batch(2, 12, 8);
+  const auto& mean = batch.normalizer.mean();
+  const auto& std = batch.normalizer.std();
+  auto zero = torch::zeros({});
+  auto raw = batch.normalizer.denormalize(batch.features);
+  auto moved = [&](int joint) {
+    auto m = raw.clone();
+    m.select(-1, 3 * joint + 1).add_(0.05);
+    return tokenizer_losses(batch.normalizer.normalize(m), batch.features, zero, mean, std, LossConfig()).hands;
+  };
+  const double pos_scale = std.narrow(0, 0, 66).mean().item<double>();
+  EXPECT_NEAR(moved(r_wrist).item<double>(), 0.05 / pos_scale / 6.0, 1e-4);  // one of 2 x 3 values
+  EXPECT_NEAR(moved(l_knee).item<double>(), 0.0, 1e-6);
 }
 
 TEST(Tokenizer, TrainingIsReproducibleFromTheSeeds) {

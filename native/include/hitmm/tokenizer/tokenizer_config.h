@@ -53,6 +53,7 @@ struct LossConfig {
   double foot_contact = 0.01;   // foot joint speed where the ground-truth contact is 1
   double bone_length = 0.01;    // bone lengths vs ground truth, in position-std units
   double trajectory = 0.03;     // integrated pelvis X/Z path vs ground truth, position-std units
+  double hands = 0.0;           // wrist positions (relative to the pelvis) vs ground truth, same units
 
   void validate() const;
 };

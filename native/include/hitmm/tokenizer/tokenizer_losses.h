@@ -15,6 +15,9 @@
 //   trajectory      |traj_pred - traj_gt| / mean(std_pos), traj[t] = sum_{s<t} of the pelvis X/Z
 //                   velocity channels (where the body goes; in the root-relative form the velocity
 //                   channels are the only carrier of it). Mean over real frames and X/Z.
+//   hands           |p_pred - p_gt| / mean(std_pos) of the two wrists, relative to the pelvis:
+//                   a touch needs both persons' hands within centimetres, which the
+//                   reconstruction's share of the 262 dims does not ask for. Mean over real frames.
 //   total           sum of each term times its LossConfig weight.
 // Every term is an unweighted scalar; only total is weighted.
 //
@@ -41,6 +44,7 @@ struct TokenizerLosses {
   at::Tensor foot_contact;
   at::Tensor bone_length;
   at::Tensor trajectory;
+  at::Tensor hands;
   at::Tensor total;
 
   // ("reconstruction", value), ... ("total", value) for logging.
