@@ -54,6 +54,21 @@ void bind_interaction(py::module_& m) {
       .def_readonly("reading", &Interaction::reading,
                     "how the generator read text when it mapped or lacked words, e.g. "
                     "'\"two friends hug\" (embrace -> hug; unknown: old)'; '' otherwise")
+      .def_property_readonly(
+          "segments",
+          [](const Interaction& i) {
+            py::list out;
+            for (const auto& s : i.segments) {
+              py::dict d;
+              d["text"] = s.text;
+              d["first"] = s.first;
+              d["end"] = s.end;
+              d["persons"] = s.persons;
+              out.append(d);
+            }
+            return out;
+          },
+          "a sequence's prompts in order: [{text, first, end, persons}], frames [first, end); [] otherwise")
       .def("offsets", [](const Interaction& i, int p) { return tensor_to_numpy(i.offsets(p)); },
            py::arg("person"), "Rest offsets [22, 3] of person 0 or 1 (median bone lengths).")
       .def("save_json", [](const Interaction& i, const std::string& path) {

@@ -7,6 +7,7 @@
 #include "hitmm/core/errors.h"
 #include "hitmm/sample/model_dir.h"
 #include "hitmm/sample/pipeline.h"
+#include "hitmm/sample/sequence.h"
 
 namespace hitmm::py_bind {
 
@@ -111,6 +112,36 @@ void bind_pipeline(py::module_& m) {
           py::arg("seed"), py::arg("iterations"), py::arg("cfg_tmt"), py::arg("cfg_trt"), py::arg("temperature"),
           py::arg("top_k"), py::arg("choice_noise"), py::arg("progress"), py::arg("wordnet") = true,
           py::arg("refine") = true, "-> ([Interaction], [warning], reading); refine: contact refinement inside the region")
+      .def(
+          "generate_sequence",
+          [](const Pipeline& p, const py::list& segments, uint64_t seed, int64_t iterations, double cfg_tmt,
+             double cfg_trt, double temperature, int64_t top_k, double choice_noise, const py::object& progress,
+             bool wordnet, bool refine) {
+            SequenceOptions o;
+            for (const auto& item : segments) {
+              const auto t = item.cast<py::tuple>();  // (text, seconds, persons)
+              SequenceSegment s;
+              s.text = t[0].cast<std::string>();
+              s.seconds = t[1].cast<double>();
+              s.persons = parse_edit_persons(t[2].cast<std::string>());
+              o.segments.push_back(s);
+            }
+            o.seed = seed;
+            o.wordnet = wordnet;
+            o.refine = refine;
+            o.sampling = sampling(iterations, cfg_tmt, cfg_trt, temperature, top_k, choice_noise);
+            auto callback = progress_of(progress);
+            GenerateResult r;
+            {
+              py::gil_scoped_release unlocked;
+              r = generate_sequence(p, o, callback);
+            }
+            return result_tuple(std::move(r));
+          },
+          py::arg("segments"), py::arg("seed"), py::arg("iterations"), py::arg("cfg_tmt"), py::arg("cfg_trt"),
+          py::arg("temperature"), py::arg("top_k"), py::arg("choice_noise"), py::arg("progress"),
+          py::arg("wordnet") = true, py::arg("refine") = true,
+          "segments [(text, seconds (0: estimated), persons)] -> ([Interaction], [warning], reading)")
       .def(
           "read",
           [](const Pipeline& p, const std::string& text, bool wordnet) {

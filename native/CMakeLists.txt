@@ -74,6 +74,7 @@ add_library(hitmm_sample STATIC
   sample/residual_sampler.cpp
   sample/edit_blend.cpp
   sample/edit_roles.cpp
+  sample/sequence.cpp
   sample/model_dir.cpp
   sample/pipeline.cpp
   sample/contact_detection.cpp
@@ -114,8 +115,12 @@ add_library(hitmm_eval STATIC
   eval/evaluation.cpp
   eval/evaluation_reconstruction.cpp
   eval/evaluation_editing.cpp
+  eval/evaluation_edit_accuracy.cpp
+  eval/evaluation_sequences.cpp
   eval/evaluation_report.cpp
   eval/contact_benchmark.cpp
+  eval/reconstruction_contacts.cpp
+  eval/sequence_benchmark.cpp
   eval/generation_benchmark.cpp
 )
 target_link_libraries(hitmm_eval PUBLIC hitmm_data hitmm_sample hitmm_train PRIVATE nlohmann_json::nlohmann_json)

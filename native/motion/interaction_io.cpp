@@ -69,6 +69,39 @@ at::Tensor flat(const json& value, const std::vector<int64_t>& shape, const std:
   return at::tensor(out, at::kFloat).reshape(shape);
 }
 
+// "segments": [{"text", "first", "end", "persons"}], in order, inside [0, T).
+std::vector<InteractionSegment> read_segments(const json& list, int64_t T, const std::string& source) {
+  if (!list.is_array()) throw FormatError(source + ": \"segments\" must be an array");
+  std::vector<InteractionSegment> out;
+  int64_t previous_end = 0;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string where = source + ": segments[" + std::to_string(i) + "]";
+    const auto& s = list[i];
+    if (!s.is_object() || !s.contains("text") || !s["text"].is_string() || !s.contains("first") ||
+        !s["first"].is_number_integer() || !s.contains("end") || !s["end"].is_number_integer()) {
+      throw FormatError(where + " must be {\"text\": string, \"first\": integer, \"end\": integer, \"persons\"}");
+    }
+    InteractionSegment seg;
+    seg.text = s["text"].get<std::string>();
+    seg.first = s["first"].get<int64_t>();
+    seg.end = s["end"].get<int64_t>();
+    if (s.contains("persons")) {
+      if (!s["persons"].is_string()) throw FormatError(where + ".persons must be a string");
+      seg.persons = s["persons"].get<std::string>();
+    }
+    if (seg.persons != "both" && seg.persons != "first" && seg.persons != "second") {
+      throw FormatError(where + ".persons = \"" + seg.persons + "\": allowed are both, first, second");
+    }
+    if (seg.first < previous_end || seg.end <= seg.first || seg.end > T) {
+      throw FormatError(where + ": frames [" + std::to_string(seg.first) + ", " + std::to_string(seg.end) +
+                        ") must follow the previous segment and lie inside the " + std::to_string(T) + " frames");
+    }
+    previous_end = seg.end;
+    out.push_back(std::move(seg));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string interaction_to_json(const Interaction& in) {
@@ -81,6 +114,12 @@ std::string interaction_to_json(const Interaction& in) {
   j["text"] = in.text;
   j["seed"] = in.seed;
   if (!in.reading.empty()) j["reading"] = in.reading;  // optional: older readers skip it
+  if (!in.segments.empty()) {
+    j["segments"] = json::array();
+    for (const auto& s : in.segments) {
+      j["segments"].push_back({{"text", s.text}, {"first", s.first}, {"end", s.end}, {"persons", s.persons}});
+    }
+  }
   j["units"] = "metres";
   j["up"] = "+Y";
   j["floor_y"] = 0.0;
@@ -137,6 +176,8 @@ Interaction interaction_from_json(const std::string& text, const std::string& so
       if (!reading->is_string()) throw FormatError(source + ": \"reading\" must be a string");
       out.reading = reading->get<std::string>();
     }
+    const auto segments = j.find("segments");
+    if (segments != j.end()) out.segments = read_segments(*segments, T, source);
     if (complete) {
       out.rotations = at::stack(rotations);
       out.contacts = at::stack(contacts);

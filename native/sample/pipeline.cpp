@@ -161,6 +161,20 @@ PromptReading Pipeline::read(const std::string& text, bool wordnet, std::vector<
   }
 }
 
+int64_t Pipeline::frames_per_token() const { return model_->tokenizer->downsampling(); }
+
+int64_t Pipeline::estimate_frames(const std::string& text, bool wordnet, uint64_t seed) const {
+  const GeneratorModel& m = *model_;
+  c10::InferenceMode inference;
+  std::vector<std::string> warnings;
+  const auto cond = encode_text(m, read(text, wordnet, warnings), 1, warnings);  // [1, Dt]
+  auto generator = seeded_generator(seed);
+  LengthEstimator length = m.length;
+  const int64_t ds = frames_per_token();
+  const int64_t n = length->sample_lengths(cond, generator).clamp(1, (max_frames() - 1) / ds)[0].item<int64_t>();
+  return ds * n + 1;
+}
+
 int64_t Pipeline::min_frames() const {
   return model_->tokenizer->downsampling() * model_->length->config().min_tokens + 1;
 }

@@ -1,7 +1,7 @@
 """hitmm.load() and the Model it returns: generate and edit with keyword arguments."""
 import os
 import warnings
-from typing import Callable, Dict, List, Optional, Union
+from typing import Callable, Dict, List, Optional, Sequence, Union
 
 from . import _hitmm
 
@@ -79,6 +79,38 @@ class Model:
             interaction, text, int(start), int(end), persons, int(seed), int(iterations),
             float(cfg_tmt), float(cfg_trt), float(temperature), int(top_k), float(choice_noise), progress,
             bool(wordnet), bool(refine))
+        for note in notes:
+            warnings.warn(note, stacklevel=2)
+        return result[0]
+
+    def generate_sequence(self, segments: Sequence[Union[str, Dict[str, object]]], seed: int = 0,
+                          iterations: int = _SAMPLING["iterations"], cfg_tmt: float = _SAMPLING["cfg_tmt"],
+                          cfg_trt: float = _SAMPLING["cfg_trt"], temperature: float = _SAMPLING["temperature"],
+                          top_k: int = _SAMPLING["top_k"], choice_noise: float = _SAMPLING["choice_noise"],
+                          progress: Progress = None, wordnet: bool = True,
+                          refine: bool = True) -> "_hitmm.Interaction":
+        """One continuous interaction from a sequence of prompts ("they shake hands", then "they walk
+        side by side", ...), as long as you like: each segment is a text or a dict {"text",
+        "seconds" (default: estimated), "persons" ("both"; "first" / "second": only that person
+        follows the text while the other goes on)}. The result's `segments` give each prompt's
+        frames. Options as in generate; progress runs over the whole sequence."""
+        items = []
+        for i, seg in enumerate(segments):
+            if isinstance(seg, str):
+                seg = {"text": seg}
+            if not isinstance(seg, dict):
+                raise ValueError(f"segment {i + 1}: give a text or a dict {{text, seconds, persons}}, "
+                                 f"not {type(seg).__name__}")
+            unknown = set(seg) - {"text", "seconds", "persons"}
+            if unknown:
+                raise ValueError(f"segment {i + 1}: unknown field(s) {sorted(unknown)}; allowed: text, seconds, persons")
+            if not isinstance(seg.get("text"), str):
+                raise ValueError(f"segment {i + 1}: text must be a string")
+            seconds = seg.get("seconds")
+            items.append((seg["text"], float(seconds or 0.0), str(seg.get("persons", "both"))))
+        result, notes, _ = self._pipeline.generate_sequence(
+            items, int(seed), int(iterations), float(cfg_tmt), float(cfg_trt), float(temperature), int(top_k),
+            float(choice_noise), progress, bool(wordnet), bool(refine))
         for note in notes:
             warnings.warn(note, stacklevel=2)
         return result[0]

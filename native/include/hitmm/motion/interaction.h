@@ -3,12 +3,20 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <ATen/core/Tensor.h>
 
 namespace hitmm {
 
 constexpr int n_persons = 2;
+
+// One prompt's stretch of a long interaction made from a sequence of prompts.
+struct InteractionSegment {
+  std::string text;
+  int64_t first = 0, end = 0;     // frames [first, end)
+  std::string persons = "both";   // who follows the text: both | first | second
+};
 
 struct Interaction {
   at::Tensor joints;     // [2, T, 22, 3] float32 joint positions
@@ -19,6 +27,7 @@ struct Interaction {
   int64_t seed = -1;     // the seed that made it; -1 when it was not generated
   std::string reading;   // how the generator read text when it changed or lacked words, e.g.
                          // "\"two old friends hug warmly\" (embrace -> hug; unknown: old)"; "" otherwise
+  std::vector<InteractionSegment> segments;  // a sequence's prompts in order; empty otherwise
 
   int64_t n_frames() const;
   // Checks shapes, dtypes, finiteness and fps; InvalidArgument naming the field otherwise.

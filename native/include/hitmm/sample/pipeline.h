@@ -99,6 +99,10 @@ class Pipeline {
   // refuses; a warning appended to `warnings` when the WordNet database cannot be used.
   PromptReading read(const std::string& text, bool wordnet, std::vector<std::string>& warnings) const;
 
+  // The length the model's length estimator gives the text (sampled with the seed), in frames.
+  int64_t estimate_frames(const std::string& text, bool wordnet, uint64_t seed) const;
+
+  int64_t frames_per_token() const;  // the tokenizer's downsampling
   int64_t min_frames() const;  // shortest interaction the model makes
   int64_t max_frames() const;  // longest
   double fps() const;

@@ -1,0 +1,154 @@
+// Long interactions from a sequence of prompts, on a tiny random model: lengths beyond one
+// generation, segment borders, the context kept, one world frame, determinism, persons, progress,
+// and every bad input named by segment and field.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "hitmm/core/errors.h"
+#include "hitmm/sample/sequence.h"
+#include "tiny_model.h"
+
+namespace hitmm {
+namespace {
+
+const Pipeline& tiny() {
+  static const Pipeline pipeline = Pipeline::load(test::make_tiny_model("sequence"));
+  return pipeline;
+}
+
+SequenceOptions three(double a = 2.0, double b = 3.0, double c = 2.0) {
+  SequenceOptions o;
+  o.segments = {{"two people shake hands", a}, {"they walk side by side", b}, {"they wave goodbye", c}};
+  o.seed = 4;
+  o.sampling.iterations = 2;
+  return o;
+}
+
+template <typename F>
+std::string invalid_message(F&& body) {
+  try {
+    body();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Sequence, SegmentsFollowOneAnotherOnOneTimeline) {
+  const auto r = generate_sequence(tiny(), three());
+  ASSERT_EQ(r.interactions.size(), 1u);
+  const Interaction& x = r.interactions[0];
+  EXPECT_EQ(x.n_frames(), 60 + 90 + 60);
+  ASSERT_EQ(x.segments.size(), 3u);
+  EXPECT_EQ(x.segments[0].first, 0);
+  EXPECT_EQ(x.segments[0].end, 60);
+  EXPECT_EQ(x.segments[1].first, 60);
+  EXPECT_EQ(x.segments[1].end, 150);
+  EXPECT_EQ(x.segments[2].end, 210);
+  EXPECT_EQ(x.segments[1].text, "they walk side by side");
+  EXPECT_TRUE(torch::isfinite(x.joints).all().item<bool>());
+  // The first segment is the generation of its text; what follows only adds frames after it.
+  GenerateOptions g;
+  g.text = "two people shake hands";
+  g.frames = 60;
+  g.seed = 4;
+  g.sampling.iterations = 2;
+  EXPECT_TRUE(x.joints.slice(1, 0, 60).equal(tiny().generate(g).interactions[0].joints));
+  EXPECT_TRUE(generate_sequence(tiny(), three()).interactions[0].joints.equal(x.joints));
+}
+
+TEST(Sequence, LongerThanOneGenerationIsMadeWindowByWindow) {
+  SequenceOptions o = three(0, 0, 0);
+  const double longest = tiny().max_frames() / tiny().fps();
+  o.segments = {{"two people walk side by side", 2.5 * longest}, {"they stop and wave", 1.0}};
+  const Interaction x = generate_sequence(tiny(), o).interactions[0];
+  const int64_t want = std::llround(2.5 * longest * tiny().fps()) + 30;
+  EXPECT_EQ(x.n_frames(), want);
+  // The first window is a generation of the model's longest length; later windows only add frames.
+  GenerateOptions g;
+  g.text = o.segments[0].text;
+  g.frames = tiny().max_frames();
+  g.seed = o.seed;
+  g.sampling = o.sampling;
+  EXPECT_TRUE(x.joints.slice(1, 0, g.frames).equal(tiny().generate(g).interactions[0].joints));
+  ASSERT_EQ(x.segments.size(), 2u);
+  EXPECT_EQ(x.segments[0].end, want - 30);
+}
+
+TEST(Sequence, OnePersonActsWhileTheOtherGoesOn) {
+  SequenceOptions o = three();
+  o.segments[1].persons = EditPersons::second;
+  const Interaction x = generate_sequence(tiny(), o).interactions[0];
+  EXPECT_EQ(x.segments[1].persons, "second");
+  EXPECT_EQ(x.n_frames(), 210);
+  EXPECT_FALSE(x.joints.equal(generate_sequence(tiny(), three()).interactions[0].joints));
+}
+
+TEST(Sequence, ProgressRunsOverTheWholeSequenceAndCanCancel) {
+  std::vector<double> seen;
+  generate_sequence(tiny(), three(), [&](double f, const std::string&) {
+    seen.push_back(f);
+    return true;
+  });
+  ASSERT_FALSE(seen.empty());
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+  int calls = 0;
+  EXPECT_THROW(generate_sequence(tiny(), three(), [&](double, const std::string&) { return ++calls < 5; }),
+               Cancelled);
+}
+
+TEST(Sequence, BadSegmentsAreNamed) {
+  SequenceOptions o = three();
+  o.segments[1].text = "  ";
+  auto msg = invalid_message([&] { generate_sequence(tiny(), o); });
+  EXPECT_NE(msg.find("segment 2: text is empty"), std::string::npos) << msg;
+  o = three(2.0, 0.1);
+  msg = invalid_message([&] { generate_sequence(tiny(), o); });
+  EXPECT_NE(msg.find("segment 2: seconds"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("fewer than the model's"), std::string::npos) << msg;
+  o = three();
+  o.segments.assign(max_sequence_segments + 1, o.segments[0]);
+  msg = invalid_message([&] { generate_sequence(tiny(), o); });
+  EXPECT_NE(msg.find("65 segments"), std::string::npos) << msg;
+  o = three();
+  o.segments[0].persons = EditPersons::first;
+  msg = invalid_message([&] { generate_sequence(tiny(), o); });
+  EXPECT_NE(msg.find("segment 1: persons"), std::string::npos) << msg;
+  o = three(2.0, -1.0);
+  msg = invalid_message([&] { generate_sequence(tiny(), o); });
+  EXPECT_NE(msg.find("segment 2: seconds"), std::string::npos) << msg;
+}
+
+TEST(Sequence, TimelineFilesAreReadAndBadOnesNamed) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hitmm_timeline_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream((dir / name).string()) << text;
+    return (dir / name).string();
+  };
+  const auto good = read_timeline(write("good.json", R"([{"text": "they hug", "seconds": 3},
+      {"text": "the second person waves", "persons": "second"}])"));
+  ASSERT_EQ(good.size(), 2u);
+  EXPECT_DOUBLE_EQ(good[0].seconds, 3.0);
+  EXPECT_EQ(good[1].persons, EditPersons::second);
+  EXPECT_DOUBLE_EQ(good[1].seconds, 0.0);
+  auto msg = invalid_message([&] { read_timeline(write("a.json", R"({"text": "x"})")); });
+  EXPECT_NE(msg.find("non-empty array"), std::string::npos) << msg;
+  msg = invalid_message([&] { read_timeline(write("b.json", R"([{"text": "x"}, {"seconds": 2}])")); });
+  EXPECT_NE(msg.find("segment 2"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("text"), std::string::npos) << msg;
+  msg = invalid_message([&] { read_timeline(write("c.json", R"([{"text": "x", "secs": 2}])")); });
+  EXPECT_NE(msg.find("secs"), std::string::npos) << msg;
+  msg = invalid_message([&] { read_timeline(write("d.json", R"([{"text": "x", "seconds": "two"}])")); });
+  EXPECT_NE(msg.find("seconds"), std::string::npos) << msg;
+  msg = invalid_message([&] { read_timeline(write("e.json", R"([{"text": "x", "persons": "third"}])")); });
+  EXPECT_NE(msg.find("persons"), std::string::npos) << msg;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hitmm
