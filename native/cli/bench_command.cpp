@@ -14,6 +14,8 @@
 #include "hitmm/core/errors.h"
 #include "hitmm/eval/contact_benchmark.h"
 #include "hitmm/eval/generation_benchmark.h"
+#include "hitmm/eval/reconstruction_contacts.h"
+#include "hitmm/eval/sequence_benchmark.h"
 #include "hitmm/sample/model_dir.h"
 #include "hitmm/sample/pipeline.h"
 #include "hitmm/text/lexical_front_end.h"
@@ -185,6 +187,59 @@ void run_contacts(ContactBenchArgs& a) {
   std::cout << "wrote " << path << "\n";
 }
 
+struct ReconstructionBenchArgs {
+  ReconstructionContactOptions options;
+  std::string out = "bench/results";
+};
+
+void run_reconstruction(const ReconstructionBenchArgs& a) {
+  const auto r = reconstruction_contacts(a.options);
+  std::printf("%s: %lld %s clips of %s through the tokenizer and back (%lld layers)\n", a.options.tokenizer.c_str(),
+              static_cast<long long>(r.clips), a.options.split.c_str(), a.options.data.c_str(),
+              static_cast<long long>(r.layers));
+  std::printf("  MPJPE %.1f mm; wrists %.1f mm relative to the pelvis, %.1f mm in the shared frame; contact rate %.2f\n",
+              r.mpjpe_mm, r.wrist_local_mm, r.wrist_world_mm, r.contact_rate);
+  std::cout << format_accuracy(r.kinds);
+  std::filesystem::create_directories(a.out);
+  const auto path = (std::filesystem::path(a.out) / "reconstruction.json").string();
+  nlohmann::json kinds = nlohmann::json::array();
+  for (const auto& k : r.kinds) {
+    kinds.push_back({{"kind", k.kind}, {"clips", k.clips}, {"contact_kind", k.contact_kind},
+                     {"contact_rate", k.contact_rate}, {"best_median_cm", k.best_median_cm},
+                     {"pelvis_error_cm", k.pelvis_error_cm}, {"facing_error_deg", k.facing_error_deg}});
+  }
+  nlohmann::json doc = {{"benchmark", "reconstruction"}, {"tokenizer", a.options.tokenizer},
+                        {"data", a.options.data}, {"split", a.options.split}, {"clips", r.clips},
+                        {"layers", r.layers}, {"mpjpe_mm", r.mpjpe_mm}, {"wrist_local_mm", r.wrist_local_mm},
+                        {"wrist_world_mm", r.wrist_world_mm}, {"contact_rate", r.contact_rate}, {"kinds", kinds}};
+  write_file_atomic(path, doc.dump(2) + "\n");
+  std::cout << "wrote " << path << "\n";
+}
+
+struct SequenceBenchArgs {
+  SequenceBenchmarkOptions options;
+  std::string out = "bench/results";
+};
+
+void run_sequence(const SequenceBenchArgs& a) {
+  const auto rows = benchmark_sequences(a.options);
+  std::cout << format_sequence_benchmark(rows);
+  nlohmann::json results = nlohmann::json::array();
+  for (const auto& r : rows) {
+    results.push_back({{"length_s", r.length_s}, {"segments", r.segments}, {"frames", r.frames},
+                       {"seconds", r.seconds}, {"seconds_per_second", r.seconds_per_second},
+                       {"rss_mb", r.rss_mb}, {"peak_rss_mb", r.peak_rss_mb}, {"seam_jerk_ratio", r.seam_jerk_ratio},
+                       {"deterministic", r.deterministic}});
+  }
+  std::filesystem::create_directories(a.out);
+  const auto path = (std::filesystem::path(a.out) / "sequence.json").string();
+  nlohmann::json doc = {{"benchmark", "sequence"}, {"model", a.options.model_dir},
+                        {"segment_seconds", a.options.segment_seconds},
+                        {"machine", nlohmann::json::parse(machine_description_json())}, {"results", results}};
+  write_file_atomic(path, doc.dump(2) + "\n");
+  std::cout << "wrote " << path << "\n";
+}
+
 }  // namespace
 
 void add_bench_command(CLI::App& app) {
@@ -235,6 +290,27 @@ void add_bench_command(CLI::App& app) {
   wn->callback([w] { run_guarded("bench wordnet", [&] { run_wordnet(*w); }); });
   add_bench_refine(*bench);
 
+  auto sb = std::make_shared<SequenceBenchArgs>();
+  auto* seq = bench->add_subcommand("sequence", "long interactions: time per generated second, memory, seams from 10 to 120 s");
+  seq->add_option("--model", sb->options.model_dir, "the model folder (default: the bundled model)");
+  seq->add_option("--lengths", sb->options.lengths, "total lengths in seconds")->capture_default_str();
+  seq->add_option("--segment-seconds", sb->options.segment_seconds, "seconds per prompt")->capture_default_str();
+  seq->add_option("--seed", sb->options.seed, "seed")->capture_default_str();
+  add_sampling_options(*seq, sb->options.sampling);
+  seq->add_option("--out", sb->out, "folder for sequence.json")->capture_default_str();
+  seq->callback([sb] { run_guarded("bench sequence", [&] { run_sequence(*sb); }); });
+
+  auto rb = std::make_shared<ReconstructionBenchArgs>();
+  auto* recon = bench->add_subcommand(
+      "reconstruction", "what a tokenizer keeps of the interaction: contacts, relation and wrist error of its reconstruction");
+  recon->add_option("--tokenizer", rb->options.tokenizer, "a tokenizer.ckpt")->required();
+  recon->add_option("--data", rb->options.data, "a data folder with kinds.tsv and contacts.tsv")->required();
+  recon->add_option("--split", rb->options.split, "its split")->capture_default_str();
+  recon->add_option("--max-clips", rb->options.max_clips, "at most this many clips")->capture_default_str();
+  recon->add_option("--layers", rb->options.layers, "quantizer layers decoded (0: all)")->capture_default_str();
+  recon->add_option("--out", rb->out, "folder for reconstruction.json")->capture_default_str();
+  recon->callback([rb] { run_guarded("bench reconstruction", [&] { run_reconstruction(*rb); }); });
+
   auto c = std::make_shared<ContactBenchArgs>();
   auto* contacts = bench->add_subcommand(
       "contacts", "does the model make the contact its prompts name: contact rate, best-frame distance, pelvis distance");
@@ -246,6 +322,7 @@ void add_bench_command(CLI::App& app) {
   contacts->add_option("--kind", c->options.kinds,
                        "the data kind of each --text, in order (default: the kind whose captions match best)");
   contacts->add_option("--seeds", c->seeds, "seeds, e.g. 0-9 or 0,3,5-7")->capture_default_str();
+  contacts->add_flag("--no-refine{false}", c->options.refine, "generate without the contact refinement");
   contacts->add_option("--seconds", c->options.seconds, "length (default: estimated from the text)");
   add_sampling_options(*contacts, c->options.sampling);
   contacts->add_option("--out", c->out, "folder for contacts.json")->capture_default_str();

@@ -26,6 +26,13 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--mm-generations", o->mm_generations, "generations per MModality caption")->capture_default_str();
   cmd->add_option("--edit-clips", o->edit_clips, "clips for the editing table (0: skip)")->capture_default_str();
   cmd->add_option("--edit-repetitions", o->edit_repetitions, "repetitions of the editing table")->capture_default_str();
+  cmd->add_flag("--no-refine{false}", o->refine, "generate and edit without the contact refinement");
+  cmd->add_option("--sequence-clips", o->sequence_clips,
+                  "clips for the sequences table: two-prompt sequences graded per segment (0: skip)")
+      ->capture_default_str();
+  cmd->add_option("--edit-accuracy-clips", o->edit_accuracy_clips,
+                  "clips for the edit-accuracy table: new texts, one-person edits, reactions (0: skip)")
+      ->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the generations and the random batches")->capture_default_str();
   add_sampling_options(*cmd, o->sampling);
   cmd->add_option("--out", *out, "writes OUT.json and OUT.md")->capture_default_str();

@@ -141,6 +141,7 @@ RepetitionSeries run_repetitions(const Setup& s, const FixedMotions& fixed, cons
       go.frames = s.clips.frames[i];
       go.seed = clip_seed(o.seed, r, i);
       go.sampling = o.sampling;
+      go.refine = o.refine;
       const auto made = s.pipeline.generate(go).interactions.front();
       features.push_back(evaluator_features(made.joints, made.rotations));
       out.model_physics.push_back(measure_physics(made.joints, made.fps));
@@ -167,6 +168,7 @@ void measure_mmodality(const Setup& s, const EvaluationOptions& o, Series& model
     go.seed = clip_seed(o.seed + 1, 0, i);
     go.variations = o.mm_generations;
     go.sampling = o.sampling;
+    go.refine = o.refine;
     std::vector<at::Tensor> features;
     for (const auto& made : s.pipeline.generate(go).interactions)
       features.push_back(evaluator_features(made.joints, made.rotations));
@@ -211,6 +213,8 @@ void EvaluationOptions::validate() const {
   }
   check_at_least(edit_clips, 0, "edit_clips");
   check_at_least(edit_repetitions, 1, "edit_repetitions");
+  check_at_least(edit_accuracy_clips, 0, "edit_accuracy_clips");
+  check_at_least(sequence_clips, 0, "sequence_clips");
 }
 
 EvaluationReport evaluate(const EvaluationOptions& o, const EvaluationLog& log) {
@@ -226,6 +230,7 @@ EvaluationReport evaluate(const EvaluationOptions& o, const EvaluationLog& log) 
   report.evaluator = s.evaluator_path;
   report.split = o.split;
   report.sampling = o.sampling;
+  report.refine = o.refine;
   report.clips = static_cast<int64_t>(s.usable.size());
   report.batch_size = std::min<int64_t>(o.batch_size, report.clips);
   report.repetitions = o.repetitions;
@@ -240,6 +245,8 @@ EvaluationReport evaluate(const EvaluationOptions& o, const EvaluationLog& log) 
   }
   report.rows.push_back(make_row("hitmm", series.model, series.model_physics, series.model_accuracy));
   report.edits = grade_edits(s, o, rng, say);
+  report.edit_accuracy = grade_edit_accuracy(s, o, rng, say);
+  report.sequences = grade_sequences(s, o, rng, say);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return report;
 }

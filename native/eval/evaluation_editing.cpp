@@ -12,37 +12,18 @@ namespace hitmm::evaluation {
 
 namespace {
 
-struct EditTask {
-  const char* name;
-  double from, to;
-};
-constexpr EditTask edit_tasks[] = {{"prefix", 0.0, 0.25}, {"in-between", 0.25, 0.75}, {"suffix", 0.75, 1.0}};
-constexpr int64_t min_edit_frames = 60;
-
 // Per-frame jerk magnitude, mean over persons and joints: joints [2, T, 22, 3] -> [T - 3];
 // entry t covers frames t .. t + 3.
 at::Tensor frame_jerk(const at::Tensor& joints) {
   return joints.diff(1, 1).diff(1, 1).diff(1, 1).norm(2, 3).mean(std::vector<int64_t>{0, 2}).to(torch::kDouble);
 }
 
-// Jerk of the windows straddling the region's inner borders / jerk of the windows inside it.
-double seam_ratio(const at::Tensor& joints, int64_t start, int64_t end) {
-  auto jerk = frame_jerk(joints);
-  const int64_t n = jerk.size(0);
-  double seam = 0.0;
-  int64_t seam_count = 0;
-  for (int64_t border : {start, end}) {
-    if (border <= 0 || border >= joints.size(1)) continue;  // not an inner border
-    for (int64_t t = std::max<int64_t>(0, border - 3); t <= std::min(n - 1, border - 1); ++t) {
-      seam += jerk[t].item<double>();
-      ++seam_count;
-    }
-  }
-  const int64_t lo = start, hi = std::min(n, end - 3);  // windows wholly inside [start, end)
-  if (seam_count == 0 || hi <= lo) return 1.0;
-  const double inside = jerk.slice(0, lo, hi).mean().item<double>();
-  return inside > 0 ? (seam / seam_count) / inside : 1.0;
-}
+struct EditTask {
+  const char* name;
+  double from, to;
+};
+constexpr EditTask edit_tasks[] = {{"prefix", 0.0, 0.25}, {"in-between", 0.25, 0.75}, {"suffix", 0.75, 1.0}};
+constexpr int64_t min_edit_frames = 60;
 
 // The clips long enough to edit: their indices, their rows among the usable clips, and the
 // clips as the Pipeline edits them.
@@ -84,6 +65,7 @@ EditRow grade_task(const Setup& s, const EvaluationOptions& o, const EditTask& t
       eo.end = static_cast<int64_t>(std::llround(task.to * t));
       eo.seed = clip_seed(o.seed + 2, r, i);
       eo.sampling = o.sampling;
+      eo.refine = o.refine;
       const auto edited = s.pipeline.edit(e.sources[k], eo).interactions.front();
       features.push_back(evaluator_features(edited.joints, edited.rotations));
       series.seam.push_back(seam_ratio(edited.joints, eo.start, eo.end));
@@ -101,6 +83,25 @@ EditRow grade_task(const Setup& s, const EvaluationOptions& o, const EditTask& t
 }
 
 }  // namespace
+
+// Jerk of the windows straddling the region's inner borders / jerk of the windows inside it.
+double seam_ratio(const at::Tensor& joints, int64_t start, int64_t end) {
+  auto jerk = frame_jerk(joints);
+  const int64_t n = jerk.size(0);
+  double seam = 0.0;
+  int64_t seam_count = 0;
+  for (int64_t border : {start, end}) {
+    if (border <= 0 || border >= joints.size(1)) continue;  // not an inner border
+    for (int64_t t = std::max<int64_t>(0, border - 3); t <= std::min(n - 1, border - 1); ++t) {
+      seam += jerk[t].item<double>();
+      ++seam_count;
+    }
+  }
+  const int64_t lo = start, hi = std::min(n, end - 3);  // windows wholly inside [start, end)
+  if (seam_count == 0 || hi <= lo) return 1.0;
+  const double inside = jerk.slice(0, lo, hi).mean().item<double>();
+  return inside > 0 ? (seam / seam_count) / inside : 1.0;
+}
 
 std::vector<EditRow> grade_edits(const Setup& s, const EvaluationOptions& o, std::mt19937_64& rng, const Say& say) {
   const Editable e = editable_clips(s, o.edit_clips);

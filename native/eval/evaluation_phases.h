@@ -89,6 +89,13 @@ RepetitionSeries run_repetitions(const Setup& s, const FixedMotions& fixed, cons
 // Appends the repetitions' MModality to `model` (nothing when mm_texts is 0).
 void measure_mmodality(const Setup& s, const EvaluationOptions& o, Series& model, std::mt19937_64& rng,
                        const Say& say);
+// Jerk of the windows straddling [start, end)'s inner borders / jerk of the windows inside it;
+// joints [2, T, 22, 3]. 1 when there is no inner border.
+double seam_ratio(const at::Tensor& joints, int64_t start, int64_t end);
 std::vector<EditRow> grade_edits(const Setup& s, const EvaluationOptions& o, std::mt19937_64& rng, const Say& say);
+std::vector<SequenceRow> grade_sequences(const Setup& s, const EvaluationOptions& o, std::mt19937_64& rng,
+                                         const Say& say);
+std::vector<EditAccuracyRow> grade_edit_accuracy(const Setup& s, const EvaluationOptions& o, std::mt19937_64& rng,
+                                                 const Say& say);
 
 }  // namespace hitmm::evaluation

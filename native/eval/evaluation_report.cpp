@@ -124,17 +124,46 @@ std::string EvaluationReport::to_json() const {
                               {"seam_jerk_ratio", hitmm::to_json(e.seam_jerk_ratio)},
                               {"ground_truth_seam_jerk_ratio", e.ground_truth_seam_ratio}});
   }
+  Json edit_accuracy_json = Json::array();
+  for (const auto& e : edit_accuracy) {
+    edit_accuracy_json.push_back(Json{{"persons", e.persons},
+                                      {"where", e.where},
+                                      {"seconds", e.seconds},
+                                      {"clips", e.clips},
+                                      {"r_precision_top3", e.top3},
+                                      {"whole_r_precision_top3", e.whole_top3},
+                                      {"contact_clips", e.contact_clips},
+                                      {"contact_rate", e.contact_rate},
+                                      {"whole_contact_rate", e.whole_contact_rate},
+                                      {"seam_jerk_ratio", e.seam_jerk_ratio},
+                                      {"pelvis_error_cm", e.pelvis_error_cm},
+                                      {"outside_unchanged", e.outside_unchanged}});
+  }
+  Json sequences_json = Json::array();
+  for (const auto& q : sequences) {
+    sequences_json.push_back(Json{{"clips", q.clips},
+                                  {"r_precision_top3", q.top3},
+                                  {"single_r_precision_top3", q.single_top3},
+                                  {"contact_clips", q.contact_clips},
+                                  {"contact_rate", q.contact_rate},
+                                  {"single_contact_rate", q.single_contact_rate},
+                                  {"seam_jerk_ratio", q.seam_jerk_ratio},
+                                  {"ground_truth_seam_jerk_ratio", q.ground_truth_seam_ratio}});
+  }
   Json j{{"format", "hitmm.eval"},
          {"version", 1},
          {"model", model},
          {"evaluator", evaluator},
          {"split", split},
          {"sampling", sampling_json(sampling)},
+         {"refine", refine},
          {"clips", clips},
          {"batch_size", batch_size},
          {"repetitions", repetitions},
          {"rows", rows_json},
          {"editing", edits_json},
+         {"edit_accuracy", edit_accuracy_json},
+         {"sequences", sequences_json},
          {"seconds", seconds}};
   return j.dump(2) + "\n";
 }
@@ -149,7 +178,7 @@ std::string EvaluationReport::to_markdown() const {
      << " repetitions ± 95% confidence interval. Sampling: --iterations " << sampling.iterations << " --cfg-tmt "
      << number(sampling.cfg_tmt) << " --cfg-trt " << number(sampling.cfg_trt) << " --temperature "
      << number(sampling.temperature) << " --top-k " << sampling.top_k << " --choice-noise "
-     << number(sampling.choice_noise) << ".\n\n";
+     << number(sampling.choice_noise) << (refine ? "" : " --no-refine") << ".\n\n";
   md << "| Methods | R Precision Top 1↑ | Top 2↑ | Top 3↑ | FID↓ | MM Dist↓ | Diversity→ | MModality↑ |\n";
   md << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
@@ -166,7 +195,8 @@ std::string EvaluationReport::to_markdown() const {
   }
   if (!rows.empty() && !rows.front().accuracy.empty()) {
     md << "\nInteraction accuracy per kind (clips), each motion against the data's clip: the kind's defining "
-          "contact (its joints within 5 cm, 10 cm trunk to trunk, at its height in the data, for half its contact "
+          "contact (its joints within 5 cm, 10 cm trunk to trunk, beyond the data's own gap while touching (a hand on "
+          "a chest touches at the surface), at its height in the data, for half its contact "
           "duration there), the onset error as a fraction of the clip; the pelvis-to-pelvis distance and the facing "
           "against the data's over time; the fraction of frames whose trunks come within 20 cm.\n";
   }
@@ -189,6 +219,29 @@ std::string EvaluationReport::to_markdown() const {
          << format_mean_ci(e.diversity) << " | " << format_mean_ci(e.seam_jerk_ratio, 2) << " ("
          << fixed(e.ground_truth_seam_ratio, 2) << ") |\n";
     }
+  }
+  if (!edit_accuracy.empty()) {
+    md << "\n| Edit accuracy (" << edit_accuracy.front().clips
+       << " clips; new text: the caption of a clip of another kind) | Region | R Precision Top 3↑ (whole "
+          "generation) | Contact rate↑ (whole generation; clips) | Seam jerk ratio | Outside kept |\n"
+          "|---|---|---|---|---|---|\n";
+    for (const auto& e : edit_accuracy) {
+      const bool reaction = e.persons == "reaction";
+      md << "| " << (reaction ? "reaction: person 2 regenerated, person 1 kept (vs the data)" : e.persons) << " | "
+         << (reaction ? "whole clip" : e.where + " " + fixed(e.seconds, 0) + " s") << " | " << fixed(e.top3, 3)
+         << " (" << fixed(e.whole_top3, 3) << ") | " << fixed(e.contact_rate, 2) << " ("
+         << fixed(e.whole_contact_rate, 2) << "; " << e.contact_clips << ") | "
+         << (reaction ? "pelvis error " + fixed(e.pelvis_error_cm, 1) + " cm" : fixed(e.seam_jerk_ratio, 2)) << " | "
+         << (e.outside_unchanged ? "yes" : "NO") << " |\n";
+    }
+  }
+  for (const auto& q : sequences) {
+    md << "\n| Sequences (" << q.clips
+       << " clips: another kind's caption, then the clip's) | R Precision Top 3↑ (single generation) | Contact rate↑ "
+          "(single generation; clips) | Seam jerk ratio (ground truth) |\n|---|---|---|---|\n"
+       << "| second segment | " << fixed(q.top3, 3) << " (" << fixed(q.single_top3, 3) << ") | "
+       << fixed(q.contact_rate, 2) << " (" << fixed(q.single_contact_rate, 2) << "; " << q.contact_clips << ") | "
+       << fixed(q.seam_jerk_ratio, 2) << " (" << fixed(q.ground_truth_seam_ratio, 2) << ") |\n";
   }
   return md.str();
 }

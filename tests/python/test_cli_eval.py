@@ -29,7 +29,7 @@ def test_eval_writes_the_table_with_ground_truth_and_intervals(cli, small_data, 
     out = tmp_path / "eval"
     r = run(cli, "eval", "--data", small_data, "--max-clips", "6", "--batch", "4", "--repetitions", "2",
             "--mm-texts", "2", "--mm-generations", "2", "--edit-clips", "3", "--edit-repetitions", "1",
-            "--iterations", "2", "--out", str(out))
+            "--edit-accuracy-clips", "3", "--sequence-clips", "3", "--iterations", "2", "--out", str(out))
     assert r.returncode == 0, r.stderr
     assert "| Ground Truth |" in r.stdout and "±" in r.stdout
     report = json.loads((tmp_path / "eval.json").read_text())
@@ -39,6 +39,14 @@ def test_eval_writes_the_table_with_ground_truth_and_intervals(cli, small_data, 
     assert report["repetitions"] == 2
     assert 0.0 <= report["rows"][4]["r_precision_top3"]["mean"] <= 1.0
     assert [e["task"] for e in report["editing"]] == ["prefix", "in-between", "suffix"]
+    accuracy = report["edit_accuracy"]
+    assert [(e["persons"], e["where"]) for e in accuracy[:6]] == [
+        (p, w) for p in ("both", "second") for w in ("start", "middle", "end")]
+    assert len(accuracy) == 19 and accuracy[-1]["persons"] == "reaction"
+    assert all(e["outside_unchanged"] for e in accuracy), "an edit changed frames outside its region"
+    assert all(0.0 <= e["r_precision_top3"] <= 1.0 for e in accuracy)
+    assert len(report["sequences"]) == 1 and 0.0 <= report["sequences"][0]["r_precision_top3"] <= 1.0
+    assert report["refine"] is True
     assert (tmp_path / "eval.md").read_text().startswith("Test split: ")
 
 

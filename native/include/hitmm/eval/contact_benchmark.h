@@ -23,6 +23,7 @@ struct ContactBenchmarkOptions {
   std::vector<uint64_t> seeds{0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
   double seconds = 0.0;           // 0 = the length estimated from the text
   SamplingOptions sampling;
+  bool refine = true;             // the Pipeline's contact refinement (false: --no-refine)
 
   void validate() const;          // InvalidArgument naming the field
 };

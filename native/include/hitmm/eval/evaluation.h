@@ -51,8 +51,11 @@ struct EvaluationOptions {
   int64_t mm_pairs = 10;
   int64_t edit_clips = 100;         // 0: no editing table
   int64_t edit_repetitions = 20;
+  int64_t edit_accuracy_clips = 32;  // clips for the edit-accuracy table (0: none)
+  int64_t sequence_clips = 32;       // clips for the sequences table (0: none)
   uint64_t seed = 0;
   SamplingOptions sampling;
+  bool refine = true;               // generations and edits with the contact refinement
 
   void validate() const;            // InvalidArgument naming the field and its range
 };
@@ -75,16 +78,49 @@ struct EditRow {
   int64_t clips = 0;
 };
 
+// One row of the edit-accuracy table (evaluation_edit_accuracy.cpp): regions regenerated with the
+// caption of a clip of another kind (both persons, or person 2 alone), or person 2's reaction
+// regenerated over the whole clip from the clip's own caption while person 1 is kept.
+struct EditAccuracyRow {
+  std::string persons;           // "both" | "second" | "reaction"
+  std::string where;             // "start" | "middle" | "end" | "whole"
+  double seconds = 0.0;          // region length; the clip's for reactions
+  int64_t clips = 0;
+  double top3 = 0.0;             // the evaluator's R-precision top 3 of the region vs the new text
+  double whole_top3 = 0.0;       // the same texts generated whole, the region's length (reactions: the data)
+  int64_t contact_clips = 0;     // clips whose new text is of a contact kind
+  double contact_rate = 0.0;     // its defining contact inside the region
+  double whole_contact_rate = 0.0;  // in the whole generations (reactions: in the data)
+  double seam_jerk_ratio = 0.0;  // mean over clips (1 = no seam)
+  double pelvis_error_cm = 0.0;  // reactions: median pelvis-distance error against the data
+  bool outside_unchanged = true; // every frame outside the region equals the input's
+};
+
+// The sequences table (evaluation_sequences.cpp): two-prompt sequences, a clip of another kind's
+// caption and then the test clip's caption, the second segment graded against its caption beside
+// a single generation of that caption at the same length.
+struct SequenceRow {
+  int64_t clips = 0;
+  double top3 = 0.0, single_top3 = 0.0;      // the second segment's / the single generation's
+  int64_t contact_clips = 0;
+  double contact_rate = 0.0, single_contact_rate = 0.0;
+  double seam_jerk_ratio = 0.0;              // at the segment border (1 = no seam)
+  double ground_truth_seam_ratio = 0.0;      // the data's at the same frame of its clips
+};
+
 struct EvaluationReport {
   std::string model;
   std::string evaluator;
   std::string split = "test";  // the split the clips were taken from
   SamplingOptions sampling;    // what the generations were sampled with
+  bool refine = true;          // with the contact refinement
   int64_t clips = 0;
   int64_t batch_size = 0;
   int64_t repetitions = 0;
   std::vector<MetricsRow> rows;     // ground truth, reconstruction, its two ablations, hitmm
   std::vector<EditRow> edits;
+  std::vector<EditAccuracyRow> edit_accuracy;
+  std::vector<SequenceRow> sequences;  // one row, or none
   double seconds = 0.0;
 
   std::string to_json() const;
