@@ -116,7 +116,8 @@ class HITMM_OT_generate(_ModelJob, bpy.types.Operator):
         model_dir = _model_dir(context)
         args = dict(seconds=None if s.automatic_length else s.seconds, seed=s.seed, variations=s.variations,
                     iterations=s.iterations, cfg_tmt=s.cfg_tmt, cfg_trt=s.cfg_trt,
-                    temperature=s.temperature, top_k=s.top_k, choice_noise=s.choice_noise)
+                    temperature=s.temperature, top_k=s.top_k, choice_noise=s.choice_noise,
+                    refine=s.refine, wordnet=s.wordnet)
         return lambda progress: native.get_model(model_dir).generate(prompt, progress=progress, **args)
 
     def finish(self, context, result):
@@ -125,7 +126,55 @@ class HITMM_OT_generate(_ModelJob, bpy.types.Operator):
         first = len(scene.hitmm.takes)
         scene_takes.add_generated_all(scene, results)
         scene.hitmm.active_take = first
-        return f"Generated {len(results)} take{'s' if len(results) > 1 else ''} of '{takes.short(results[0].text)}'"
+        return (f"Generated {len(results)} take{'s' if len(results) > 1 else ''} of '{takes.short(results[0].text)}'"
+                + _read_as(results[0]))
+
+
+def marker_segments(scene):
+    """The timeline markers named with prompts, in frame order, as segments: each lasts until the
+    next marker; the last one until the scene's end frame (estimated when the end is not after
+    it). -> (first frame, [(text, seconds, persons)])."""
+    markers = sorted((m for m in scene.timeline_markers if m.name.strip()), key=lambda m: m.frame)
+    if len(markers) < 2:
+        raise ValueError("Put two or more timeline markers named with prompts (M adds one, F2 names it)")
+    fps = scene.render.fps / scene.render.fps_base
+    segments = []
+    for i, m in enumerate(markers):
+        end = markers[i + 1].frame if i + 1 < len(markers) else scene.frame_end + 1
+        if end <= m.frame and i + 1 < len(markers):
+            raise ValueError(f"Markers '{m.name}' and '{markers[i + 1].name}' are on the same frame")
+        segments.append({"text": m.name.strip(), "seconds": (end - m.frame) / fps if end > m.frame else None})
+    return markers[0].frame, segments
+
+
+def _read_as(interaction):
+    """'; read as ...' when the model mapped or lacked words of the prompt, else ''."""
+    reading = getattr(interaction, "reading", "")
+    return f"; read as {reading}" if reading else ""
+
+
+class HITMM_OT_generate_sequence(_ModelJob, bpy.types.Operator):
+    """Generate one take from the prompts of the timeline markers, one after the other"""
+    bl_idname = "hitmm.generate_sequence"
+    bl_label = "Generate from Markers"
+    verb = "Generating"
+
+    def prepare(self, context):
+        s = context.scene.hitmm
+        self._first, segments = marker_segments(context.scene)
+        scene_takes.check_characters(context.scene)
+        model_dir = _model_dir(context)
+        args = dict(seed=s.seed, iterations=s.iterations, cfg_tmt=s.cfg_tmt, cfg_trt=s.cfg_trt,
+                    temperature=s.temperature, top_k=s.top_k, choice_noise=s.choice_noise,
+                    refine=s.refine, wordnet=s.wordnet)
+        return lambda progress: native.get_model(model_dir).generate_sequence(segments, progress=progress, **args)
+
+    def finish(self, context, result):
+        scene = context.scene
+        first = len(scene.hitmm.takes)
+        scene_takes.add_generated(scene, result, first_frame=self._first)
+        scene.hitmm.active_take = first
+        return f"Generated a take of {len(result.segments)} prompts, {result.n_frames} frames" + _read_as(result)
 
 
 def edit_range(scene, take):
@@ -169,7 +218,8 @@ class HITMM_OT_edit(_ModelJob, bpy.types.Operator):
         self._base, self._range, self._persons = take.name, (start, end), EDIT_PERSONS[s.edit_persons]
         model_dir = _model_dir(context)
         args = dict(persons=s.edit_persons, seed=s.seed, iterations=s.iterations, cfg_tmt=s.cfg_tmt,
-                    cfg_trt=s.cfg_trt, temperature=s.temperature, top_k=s.top_k, choice_noise=s.choice_noise)
+                    cfg_trt=s.cfg_trt, temperature=s.temperature, top_k=s.top_k, choice_noise=s.choice_noise,
+                    refine=s.refine, wordnet=s.wordnet)
         return lambda progress: native.get_model(model_dir).edit(inter, prompt, start, end, progress=progress, **args)
 
     def finish(self, context, result):
@@ -177,7 +227,7 @@ class HITMM_OT_edit(_ModelJob, bpy.types.Operator):
         if base is None:
             raise ValueError(f"the take '{self._base}' is gone")
         take = scene_takes.add_edit(context.scene, base, result, self._persons, *self._range)
-        return f"New take '{take.name}': Accept to keep it, Revert to go back to '{base.name}'"
+        return f"New take '{take.name}': Accept to keep it, Revert to go back to '{base.name}'" + _read_as(result)
 
 
 class HITMM_OT_cancel(bpy.types.Operator):
@@ -307,7 +357,7 @@ class HITMM_OT_revert_take(bpy.types.Operator):
         return {'FINISHED'}
 
 
-classes = (HITMM_OT_generate, HITMM_OT_edit, HITMM_OT_cancel, HITMM_OT_load_interaction,
+classes = (HITMM_OT_generate, HITMM_OT_generate_sequence, HITMM_OT_edit, HITMM_OT_cancel, HITMM_OT_load_interaction,
            HITMM_OT_create_characters, HITMM_OT_auto_map, HITMM_OT_reapply_take,
            HITMM_OT_accept_take, HITMM_OT_revert_take)
 

@@ -77,6 +77,12 @@ class HITMM_PG_scene(bpy.types.PropertyGroup):
     top_k: IntProperty(name="Top-k", default=0, min=0, description="Sample among the k likeliest tokens (0: all)")
     choice_noise: FloatProperty(name="Choice noise", default=0.0, min=0.0, max=50.0,
                                 description="Randomness in which decoded tokens are kept first (0: the surest)")
+    refine: BoolProperty(name="Contact refinement", default=True,
+                         description="Close the contacts the motion intends (hands, hugs) with two-person IK, "
+                                     "keep planted feet planted and push overlapping bodies apart")
+    wordnet: BoolProperty(name="Read unknown words", default=True,
+                          description="Read a word the model lacks as its closest known word in WordNet "
+                                      "(\"embrace\" as hug); off: word for word")
     person1: PointerProperty(name="Person 1", type=bpy.types.Object, poll=_is_armature,
                              description="Armature that plays the first person (the one who initiates)")
     person2: PointerProperty(name="Person 2", type=bpy.types.Object, poll=_is_armature,

@@ -70,6 +70,7 @@ class HITMM_PT_main(_Sidebar, bpy.types.Panel):
             col.operator("hitmm.cancel", icon='CANCEL')
         else:
             layout.operator("hitmm.generate", icon='PLAY')
+            layout.operator("hitmm.generate_sequence", icon='MARKER_HLT')
         if s.status:
             layout.label(text=s.status, icon='INFO')
 
@@ -154,6 +155,9 @@ class HITMM_PT_advanced(_Sidebar, bpy.types.Panel):
         col.prop(s, "temperature")
         col.prop(s, "top_k")
         col.prop(s, "choice_noise")
+        col = self.layout.column(align=True)
+        col.prop(s, "refine")
+        col.prop(s, "wordnet")
 
 
 classes = (HITMM_UL_takes, HITMM_UL_mapping, HITMM_PT_main, HITMM_PT_characters, HITMM_PT_takes,

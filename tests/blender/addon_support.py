@@ -232,3 +232,8 @@ def start_undo_history():
     scene.frame_current = scene.frame_current + 1 if scene.frame_current < scene.frame_end else scene.frame_start
     bpy.ops.ed.undo_push(message="hitmm test: baseline")
     return scene_state()
+
+
+def take_interaction(take):
+    """The interaction a take keeps (its stored JSON text), as the add-on loads it."""
+    return sys.modules[ADDON + ".scene_takes"].load_interaction(take.interaction)

@@ -92,3 +92,51 @@ def test_generate_bad_length_is_reported_and_changes_nothing():
     before = sup.counts()
     sup.expect_error(bpy.ops.hitmm.generate, "HiTMM")
     assert sup.counts() == before
+
+
+def test_generate_sampling_panel_switches_reach_the_generator():
+    import hitmm
+    scene = real_model_scene()
+    s = scene.hitmm
+    s.prompt = "two people shake hands"
+    assert bpy.ops.hitmm.generate() == {'FINISHED'}
+    s.refine = False
+    assert bpy.ops.hitmm.generate() == {'FINISHED'}
+    on, off = (sup.take_interaction(t) for t in s.takes)
+    direct = model().generate("two people shake hands", seconds=2.0, seed=3, refine=False, **QUICK)
+    assert np.array_equal(off.joints, direct.joints), "refine off is not the generator's refine=False"
+    assert not np.array_equal(on.joints, off.joints), "refine on and off give the same take"
+
+
+def test_generate_status_says_how_the_prompt_was_read():
+    scene = real_model_scene()
+    s = scene.hitmm
+    s.prompt = "two friends embrace"
+    assert bpy.ops.hitmm.generate() == {'FINISHED'}
+    reading = sup.take_interaction(s.takes[0]).reading
+    assert reading, "the model read 'embrace' without mapping it"
+    assert reading in s.last_status, s.last_status
+    s.wordnet = False
+    assert bpy.ops.hitmm.generate() == {'FINISHED'}
+    assert "embrace -> " not in s.last_status, s.last_status
+
+
+def test_generate_from_markers_makes_one_take_of_every_prompt():
+    scene = real_model_scene()
+    scene.frame_end = 150
+    for frame, text in ((11, "two people shake hands"), (71, "they walk side by side")):
+        scene.timeline_markers.new(text, frame=frame)
+    assert bpy.ops.hitmm.generate_sequence() == {'FINISHED'}
+    take = scene.hitmm.takes[0]
+    inter = sup.take_interaction(take)
+    assert take.first_frame == 11 and inter.n_frames == 60 + 80, (take.first_frame, inter.n_frames)
+    assert [(s["first"], s["end"]) for s in inter.segments] == [(0, 60), (60, 140)]
+    assert "2 prompts" in scene.hitmm.last_status
+
+
+def test_generate_from_markers_needs_two_named_markers():
+    scene = real_model_scene()
+    scene.timeline_markers.new("two people hug", frame=1)
+    before = sup.counts()
+    sup.expect_error(bpy.ops.hitmm.generate_sequence, "two or more timeline markers")
+    assert sup.counts() == before
