@@ -6,7 +6,7 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 hitmm=${HITMM_BIN:-$here/build/hitmm}
 data=${1:-$here/work/data}
-clips=${HITMM_SYNTH_CLIPS:-4000}
+clips=${HITMM_SYNTH_CLIPS:-8000}
 seed=${HITMM_SYNTH_SEED:-1}
 
 if [ ! -f "$data/synth/test.txt" ]; then

@@ -5,7 +5,8 @@
 #   bash scripts/train_default_model.sh [work_dir]     (default: ./work)
 # Wall-time budgets (minutes) per stage: HITMM_MIN_TOKENIZER, HITMM_MIN_TMT, HITMM_MIN_TRT,
 # HITMM_MIN_LENGTH, HITMM_MIN_TMT_TUNE (the TMT's second schedule), HITMM_MIN_EVALUATOR.
-# The recipe (data seed, configs, steps, times) lands in the model's manifest.
+# The recipe (data seed, configs, steps, times) lands in the model's manifest. To go on with a run
+# on another machine: bash scripts/training_state.sh save, commit training_state/, run this again.
 # The generator stages run as HITMM_RANKS data-parallel processes of one thread each (default: one
 # per core), which trains faster on a small CPU than one multi-threaded process.
 set -euo pipefail
@@ -17,9 +18,13 @@ run=$work/model
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
 
 bash "$here/scripts/prepare_data.sh" "$data"
+# A run saved on another machine (scripts/training_state.sh save, committed) goes on from there.
+if [ ! -d "$run" ] && [ -d "$here/training_state" ]; then
+  bash "$here/scripts/training_state.sh" restore "$work"
+fi
 mkdir -p "$run"
 sets=(--data "$data/synth" --data "$data/cmu")
-note="data: hitmm synth --clips ${HITMM_SYNTH_CLIPS:-4000} --seed ${HITMM_SYNTH_SEED:-1} + CMU 20_07/21_07"
+note="data: hitmm synth --clips ${HITMM_SYNTH_CLIPS:-8000} --seed ${HITMM_SYNTH_SEED:-1} + CMU 20_07/21_07"
 
 ranks=${HITMM_RANKS:-$(nproc 2>/dev/null || echo 1)}
 on_ranks() {  # hitmm arguments...: one process per rank, each single-threaded when there are several
@@ -46,7 +51,10 @@ stage() {  # stage name, output file, options...
   on_ranks train "$name" "${sets[@]}" --model "$run" --note "$note" --resume "$@"
 }
 # Whole clips (--crop-tokens 0): generation asks for up to 10 s, so every position is trained.
+# A fifth of the samples is masked as an edit masks (one contiguous region, --region-masks), so
+# that regenerating a stretch with a new text is trained as well as generation.
 stage tmt tmt.ckpt --steps 8000 --batch 64 --lr 8e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 \
+  --region-masks 0.2 \
   --max-minutes "${HITMM_MIN_TMT:-150}"
 # The default TRT config fills residual layers 1-2 only (bench/results/trt_layers.md).
 stage trt trt.ckpt --steps 4000 --batch 64 --lr 6e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 \
@@ -59,7 +67,7 @@ if [ ! -f "$tuned/tmt.ckpt" ]; then
   mkdir -p "$tuned"
   for f in tokenizer.ckpt trt.ckpt length.ckpt placement.ckpt recipe.json; do cp "$run/$f" "$tuned/$f"; done
   on_ranks train tmt "${sets[@]}" --model "$tuned" --init "$run" --freeze-text --note "$note" --resume \
-    --steps 5000 --batch 64 --lr 4e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 \
+    --steps 5000 --batch 64 --lr 4e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 --region-masks 0.2 \
     --max-minutes "${HITMM_MIN_TMT_TUNE:-80}"
 fi
 # The evaluator that `hitmm eval` grades with: its own seed and architecture (GRUs, not the
