@@ -3,7 +3,7 @@
 # files (not the training states) into models/default. Run it again after an interruption: each
 # stage resumes from its last checkpoint, finished stages are skipped.
 #   bash scripts/train_default_model.sh [work_dir]     (default: ./work)
-# Wall-time budgets (minutes) per stage: HITMM_MIN_TOKENIZER, HITMM_MIN_TMT, HITMM_MIN_TRT,
+# Wall-time caps (minutes) per stage, generous so that the steps finish on a loaded 2-core machine: HITMM_MIN_TOKENIZER, HITMM_MIN_TMT, HITMM_MIN_TRT,
 # HITMM_MIN_LENGTH, HITMM_MIN_TMT_TUNE (the TMT's second schedule), HITMM_MIN_EVALUATOR.
 # The recipe (data seed, configs, steps, times) lands in the model's manifest. To go on with a run
 # on another machine: bash scripts/training_state.sh save, commit training_state/, run this again.
@@ -40,7 +40,7 @@ if [ ! -f "$run/tokenizer.ckpt" ]; then
   # One process: the same recipe on two ranks ended at 32.7 mm against 26.0 (weights 0.01 each; tokenizer_loss_weights.md).
   "$hitmm" train tokenizer --config default "${sets[@]}" --eval-data "$data/cmu" --out "$run/tokenizer_run" \
     --steps 4600 --batch 128 --lr 1e-3 --warmup 300 --eval-every 1000 --eval-clips 100 \
-    --max-minutes "${HITMM_MIN_TOKENIZER:-60}" --resume
+    --max-minutes "${HITMM_MIN_TOKENIZER:-100}" --resume
   cp "$run/tokenizer_run/tokenizer.ckpt" "$run/tokenizer.ckpt"
   cp "$run/tokenizer_run/tokenizer_eval.json" "$run/tokenizer_eval.json"
 fi
@@ -55,10 +55,10 @@ stage() {  # stage name, output file, options...
 # that regenerating a stretch with a new text is trained as well as generation.
 stage tmt tmt.ckpt --steps 8000 --batch 64 --lr 8e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 \
   --region-masks 0.2 \
-  --max-minutes "${HITMM_MIN_TMT:-150}"
+  --max-minutes "${HITMM_MIN_TMT:-240}"
 # The default TRT config fills residual layers 1-2 only (bench/results/trt_layers.md).
 stage trt trt.ckpt --steps 4000 --batch 64 --lr 6e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 \
-  --max-minutes "${HITMM_MIN_TRT:-34}"
+  --max-minutes "${HITMM_MIN_TRT:-50}"
 stage length length.ckpt --steps 1500 --batch 128 --lr 1e-3 --warmup 100 --max-minutes "${HITMM_MIN_LENGTH:-5}"
 # Then a second TMT schedule from the first one's weights (--init), its text encoder kept
 # (--freeze-text) so the TRT and the estimators above stay valid for it.
@@ -68,7 +68,7 @@ if [ ! -f "$tuned/tmt.ckpt" ]; then
   for f in tokenizer.ckpt trt.ckpt length.ckpt placement.ckpt recipe.json; do cp "$run/$f" "$tuned/$f"; done
   on_ranks train tmt "${sets[@]}" --model "$tuned" --init "$run" --freeze-text --note "$note" --resume \
     --steps 5000 --batch 64 --lr 4e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 --region-masks 0.2 \
-    --max-minutes "${HITMM_MIN_TMT_TUNE:-80}"
+    --max-minutes "${HITMM_MIN_TMT_TUNE:-120}"
 fi
 # The evaluator that `hitmm eval` grades with: its own seed and architecture (GRUs, not the
 # generator's transformer); its steps, seed and data are kept in the file's metadata.
