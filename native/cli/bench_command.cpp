@@ -323,6 +323,7 @@ void add_bench_command(CLI::App& app) {
                        "the data kind of each --text, in order (default: the kind whose captions match best)");
   contacts->add_option("--seeds", c->seeds, "seeds, e.g. 0-9 or 0,3,5-7")->capture_default_str();
   contacts->add_flag("--no-refine{false}", c->options.refine, "generate without the contact refinement");
+  contacts->add_flag("--no-wordnet{false}", c->options.wordnet, "read the prompts word for word");
   contacts->add_option("--seconds", c->options.seconds, "length (default: estimated from the text)");
   add_sampling_options(*contacts, c->options.sampling);
   contacts->add_option("--out", c->out, "folder for contacts.json")->capture_default_str();

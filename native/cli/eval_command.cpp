@@ -27,6 +27,7 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--edit-clips", o->edit_clips, "clips for the editing table (0: skip)")->capture_default_str();
   cmd->add_option("--edit-repetitions", o->edit_repetitions, "repetitions of the editing table")->capture_default_str();
   cmd->add_flag("--no-refine{false}", o->refine, "generate and edit without the contact refinement");
+  cmd->add_flag("--no-wordnet{false}", o->wordnet, "read the captions word for word (no WordNet for unknown words)");
   cmd->add_option("--sequence-clips", o->sequence_clips,
                   "clips for the sequences table: two-prompt sequences graded per segment (0: skip)")
       ->capture_default_str();

@@ -79,6 +79,7 @@ ContactBenchmarkRow run_prompt(const Pipeline& pipeline, const ContactBenchmarkO
     go.seed = seed;
     go.sampling = o.sampling;
     go.refine = o.refine;
+    go.wordnet = o.wordnet;
     const auto made = pipeline.generate(go).interactions.front();
     const auto distance = pelvis_distances(made.joints).contiguous();  // [T]
     pelvis.push_back(quantile(std::vector<double>(distance.data_ptr<double>(),

@@ -142,6 +142,7 @@ RepetitionSeries run_repetitions(const Setup& s, const FixedMotions& fixed, cons
       go.seed = clip_seed(o.seed, r, i);
       go.sampling = o.sampling;
       go.refine = o.refine;
+      go.wordnet = o.wordnet;
       const auto made = s.pipeline.generate(go).interactions.front();
       features.push_back(evaluator_features(made.joints, made.rotations));
       out.model_physics.push_back(measure_physics(made.joints, made.fps));
@@ -169,6 +170,7 @@ void measure_mmodality(const Setup& s, const EvaluationOptions& o, Series& model
     go.variations = o.mm_generations;
     go.sampling = o.sampling;
     go.refine = o.refine;
+    go.wordnet = o.wordnet;
     std::vector<at::Tensor> features;
     for (const auto& made : s.pipeline.generate(go).interactions)
       features.push_back(evaluator_features(made.joints, made.rotations));
@@ -231,6 +233,7 @@ EvaluationReport evaluate(const EvaluationOptions& o, const EvaluationLog& log) 
   report.split = o.split;
   report.sampling = o.sampling;
   report.refine = o.refine;
+  report.wordnet = o.wordnet;
   report.clips = static_cast<int64_t>(s.usable.size());
   report.batch_size = std::min<int64_t>(o.batch_size, report.clips);
   report.repetitions = o.repetitions;

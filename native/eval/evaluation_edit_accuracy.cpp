@@ -93,6 +93,7 @@ Whole generate_whole(const Setup& s, const EvaluationOptions& o, const Plan& p, 
     go.seed = clip_seed(o.seed + 5, 0, s.usable[p.rows[c]]);
     go.sampling = o.sampling;
     go.refine = o.refine;
+    go.wordnet = o.wordnet;
     const auto made = s.pipeline.generate(go).interactions.front();
     features.push_back(evaluator_features(made.joints, made.rotations));
     w.contact.add(s.spec(p.donors[c]), made.joints);
@@ -124,6 +125,7 @@ EditAccuracyRow edit_regions(const Setup& s, const EvaluationOptions& o, const P
     eo.seed = clip_seed(o.seed + 4, 0, i);
     eo.sampling = o.sampling;
     eo.refine = o.refine;
+    eo.wordnet = o.wordnet;
     const auto edited = s.pipeline.edit(source, eo).interactions.front();
     const auto region = edited.joints.slice(1, first, end);  // [2, frames, 22, 3]
     features.push_back(evaluator_features(region, edited.rotations.slice(1, first, end)));
@@ -160,6 +162,7 @@ EditAccuracyRow reactions(const Setup& s, const EvaluationOptions& o, const Plan
     eo.seed = clip_seed(o.seed + 6, 0, i);
     eo.sampling = o.sampling;
     eo.refine = o.refine;
+    eo.wordnet = o.wordnet;
     const auto edited = s.pipeline.edit(source, eo).interactions.front();
     features.push_back(evaluator_features(edited.joints, edited.rotations));
     made_contact.add(s.spec(k), edited.joints);

@@ -66,6 +66,7 @@ EditRow grade_task(const Setup& s, const EvaluationOptions& o, const EditTask& t
       eo.seed = clip_seed(o.seed + 2, r, i);
       eo.sampling = o.sampling;
       eo.refine = o.refine;
+      eo.wordnet = o.wordnet;
       const auto edited = s.pipeline.edit(e.sources[k], eo).interactions.front();
       features.push_back(evaluator_features(edited.joints, edited.rotations));
       series.seam.push_back(seam_ratio(edited.joints, eo.start, eo.end));

@@ -157,6 +157,7 @@ std::string EvaluationReport::to_json() const {
          {"split", split},
          {"sampling", sampling_json(sampling)},
          {"refine", refine},
+         {"wordnet", wordnet},
          {"clips", clips},
          {"batch_size", batch_size},
          {"repetitions", repetitions},
@@ -178,7 +179,7 @@ std::string EvaluationReport::to_markdown() const {
      << " repetitions ± 95% confidence interval. Sampling: --iterations " << sampling.iterations << " --cfg-tmt "
      << number(sampling.cfg_tmt) << " --cfg-trt " << number(sampling.cfg_trt) << " --temperature "
      << number(sampling.temperature) << " --top-k " << sampling.top_k << " --choice-noise "
-     << number(sampling.choice_noise) << (refine ? "" : " --no-refine") << ".\n\n";
+     << number(sampling.choice_noise) << (refine ? "" : " --no-refine") << (wordnet ? "" : " --no-wordnet") << ".\n\n";
   md << "| Methods | R Precision Top 1↑ | Top 2↑ | Top 3↑ | FID↓ | MM Dist↓ | Diversity→ | MModality↑ |\n";
   md << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {

@@ -42,6 +42,7 @@ std::vector<SequenceRow> grade_sequences(const Setup& s, const EvaluationOptions
     so.seed = clip_seed(o.seed + 7, 0, i);
     so.sampling = o.sampling;
     so.refine = o.refine;
+    so.wordnet = o.wordnet;
     const Interaction made = generate_sequence(s.pipeline, so).interactions.front();
     const InteractionSegment& seg = made.segments.at(1);
     const auto joints = made.joints.slice(1, seg.first, seg.end);  // [2, second, 22, 3]
@@ -52,6 +53,7 @@ std::vector<SequenceRow> grade_sequences(const Setup& s, const EvaluationOptions
     go.seed = so.seed;
     go.sampling = o.sampling;
     go.refine = o.refine;
+    go.wordnet = o.wordnet;
     const Interaction single = s.pipeline.generate(go).interactions.front();
     single_features.push_back(evaluator_features(single.joints, single.rotations));
     if (const KindContactSpec* spec = s.spec(k)) {

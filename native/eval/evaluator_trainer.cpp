@@ -10,11 +10,28 @@
 #include "hitmm/data/augment.h"
 #include "hitmm/data/interhuman_dataset.h"
 #include "hitmm/eval/metrics.h"
+#include "hitmm/motion/features.h"
 #include "hitmm/train/train_data.h"
 #include "hitmm/train/training_loop.h"
 #include "hitmm/core/errors.h"
 
 namespace hitmm {
+
+Normalizer fit_evaluator_normalizer(const at::Tensor& features) {
+  const Normalizer plain = Normalizer::fit(features);
+  auto std = plain.std().clone();  // [516]
+  const int64_t per_person = feature_block::contacts;  // 258: a person's features without foot contacts
+  const int64_t blocks[][2] = {{feature_block::positions, feature_block::velocities},
+                               {feature_block::velocities, feature_block::rotations},
+                               {feature_block::rotations, feature_block::contacts}};
+  for (int64_t p = 0; p < 2; ++p) {
+    for (const auto& b : blocks) {
+      auto block = std.slice(0, p * per_person + b[0], p * per_person + b[1]);
+      block.clamp_min_(evaluator_std_floor * block.median().item<double>());
+    }
+  }
+  return Normalizer(plain.mean(), std);
+}
 
 namespace {
 
@@ -84,7 +101,7 @@ EvaluatorTrainResult train_evaluator(const EvaluatorTrainOptions& options) {
     plain.push_back(evaluator_features(clip.joints.slice(1, 0, options.max_frames),
                                        clip.rotations.slice(1, 0, options.max_frames)));
   }
-  auto normalizer = Normalizer::fit(torch::cat(plain, 0));
+  auto normalizer = fit_evaluator_normalizer(torch::cat(plain, 0));
   plain.clear();
 
   torch::manual_seed(options.seed);

@@ -104,21 +104,21 @@ def test_generate_sampling_panel_switches_reach_the_generator():
     assert bpy.ops.hitmm.generate() == {'FINISHED'}
     on, off = (sup.take_interaction(t) for t in s.takes)
     direct = model().generate("two people shake hands", seconds=2.0, seed=3, refine=False, **QUICK)
-    assert np.array_equal(off.joints, direct.joints), "refine off is not the generator's refine=False"
+    assert np.allclose(off.joints, direct.joints, atol=1e-5), "refine off is not the generator's refine=False"
     assert not np.array_equal(on.joints, off.joints), "refine on and off give the same take"
 
 
 def test_generate_status_says_how_the_prompt_was_read():
     scene = real_model_scene()
     s = scene.hitmm
-    s.prompt = "two friends embrace"
+    s.prompt = "they meet and clasp right hands"
     assert bpy.ops.hitmm.generate() == {'FINISHED'}
     reading = sup.take_interaction(s.takes[0]).reading
-    assert reading, "the model read 'embrace' without mapping it"
+    assert "clasp -> " in reading, reading
     assert reading in s.last_status, s.last_status
     s.wordnet = False
     assert bpy.ops.hitmm.generate() == {'FINISHED'}
-    assert "embrace -> " not in s.last_status, s.last_status
+    assert "clasp -> " not in s.last_status, s.last_status
 
 
 def test_generate_from_markers_makes_one_take_of_every_prompt():

@@ -44,6 +44,8 @@ EvaluationOptions small_evaluation() {
   o.mm_generations = 3;
   o.edit_clips = 3;
   o.edit_repetitions = 1;
+  o.edit_accuracy_clips = 3;
+  o.sequence_clips = 3;
   o.sampling.iterations = 2;
   return o;
 }
@@ -126,6 +128,8 @@ TEST(Evaluation, GradesTheDefiningContactOfContactKinds) {
   o.repetitions = 1;
   o.mm_texts = 0;
   o.edit_clips = 0;
+  o.edit_accuracy_clips = 0;
+  o.sequence_clips = 0;
   const auto report = evaluate(o);
   ASSERT_EQ(report.rows[0].accuracy.size(), 2u);
   const auto& truth = report.rows[0].accuracy[0];
@@ -149,6 +153,8 @@ TEST(Evaluation, SameSeedSameFigures) {
   auto o = small_evaluation();
   o.edit_clips = 0;
   o.mm_texts = 0;
+  o.edit_accuracy_clips = 0;
+  o.sequence_clips = 0;
   auto a = evaluate(o), b = evaluate(o);
   EXPECT_EQ(a.rows[4].top3.mean, b.rows[4].top3.mean);
   EXPECT_EQ(a.rows[4].fid.mean, b.rows[4].fid.mean);

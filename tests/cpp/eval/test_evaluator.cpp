@@ -126,6 +126,19 @@ TEST(EvaluatorTraining, LearnsToMatchCaptionsWithInteractions) {
   fs::remove(path);
 }
 
+// A dimension the data never moves must not turn millimetres into tens of std units: every std
+// of a block is at least a tenth of the block's median.
+TEST(EvaluatorTraining, NormaliserFloorsTheStdOfStillDimensions) {
+  auto features = torch::randn({200, 516});
+  features.select(1, 140).fill_(0.25);           // a rotation dimension of person 1 that never moves
+  features.select(1, 300).mul_(1e-5);            // a position of person 2 that hardly moves
+  const Normalizer n = fit_evaluator_normalizer(features);
+  EXPECT_NEAR(n.std()[140].item<double>(), evaluator_std_floor * n.std().slice(0, 132, 258).median().item<double>(), 1e-6);
+  EXPECT_GE(n.std()[300].item<double>(), 0.09);
+  EXPECT_NEAR(n.std()[10].item<double>(), features.select(1, 10).std(false).item<double>(), 1e-4);
+  EXPECT_NEAR(n.mean()[140].item<double>(), 0.25, 1e-6);
+}
+
 TEST(EvaluatorTraining, SameSeedSameEvaluator) {
   const auto a = temp_file("hitmm_eval_seed_a.ckpt"), b = temp_file("hitmm_eval_seed_b.ckpt");
   train_evaluator(tiny_training(a, 6));

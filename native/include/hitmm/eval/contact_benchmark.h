@@ -24,6 +24,7 @@ struct ContactBenchmarkOptions {
   double seconds = 0.0;           // 0 = the length estimated from the text
   SamplingOptions sampling;
   bool refine = true;             // the Pipeline's contact refinement (false: --no-refine)
+  bool wordnet = true;            // unknown words read through WordNet (false: --no-wordnet)
 
   void validate() const;          // InvalidArgument naming the field
 };

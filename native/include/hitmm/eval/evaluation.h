@@ -56,6 +56,7 @@ struct EvaluationOptions {
   uint64_t seed = 0;
   SamplingOptions sampling;
   bool refine = true;               // generations and edits with the contact refinement
+  bool wordnet = true;              // unknown words of the captions read through WordNet
 
   void validate() const;            // InvalidArgument naming the field and its range
 };
@@ -114,6 +115,7 @@ struct EvaluationReport {
   std::string split = "test";  // the split the clips were taken from
   SamplingOptions sampling;    // what the generations were sampled with
   bool refine = true;          // with the contact refinement
+  bool wordnet = true;         // unknown words read through WordNet
   int64_t clips = 0;
   int64_t batch_size = 0;
   int64_t repetitions = 0;

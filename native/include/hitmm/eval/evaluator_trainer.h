@@ -57,4 +57,12 @@ struct EvalClips {
 EvalClips load_eval_clips(const std::vector<std::string>& roots, const std::string& split, int64_t max_frames,
                           int64_t max_clips = -1);
 
+// The evaluator's normaliser over features [N, 516]: mean and std of each dimension, with each
+// block's std (positions, velocities, rotations, per person) floored at evaluator_std_floor times
+// the block's median. A dimension the training data never moves (a joint the procedural generator
+// keeps still has a std near 0) would otherwise turn the millimetres that a contact refinement or
+// another rig changes there into tens of std units and swamp the embedding.
+constexpr double evaluator_std_floor = 0.1;
+Normalizer fit_evaluator_normalizer(const at::Tensor& features);
+
 }  // namespace hitmm
