@@ -68,15 +68,24 @@ def facing(scene, frames):
     return out
 
 
+def line_between(points):
+    """Unit horizontal direction of the line between the two characters over the frames: the
+    principal axis of their per-frame offsets, whatever its sign, so that two who walk past or
+    into each other (the offset turning round) still have one line; +X when they stay together."""
+    roots = points.mean(axis=2)                      # [T,2,3]
+    offsets = (roots[:, 1] - roots[:, 0])[:, :2]     # [T,2] horizontal
+    spread = offsets.T @ offsets / len(offsets)      # [2,2]
+    if np.trace(spread) < 0.2 ** 2:
+        return np.array([1.0, 0.0, 0.0])
+    _, vectors = np.linalg.eigh(spread)
+    return np.array([vectors[0, -1], vectors[1, -1], 0.0])
+
+
 def view_direction(points, faces, azimuth=30.0, elevation=14.0):
     """Unit vector from the characters to the camera: perpendicular to the line between them (so
     neither hides the other), on the side they face (else the -Y side, Blender's front), turned
     by `azimuth` degrees about Z and raised by `elevation` degrees."""
-    roots = points.mean(axis=2)                      # [T,2,3]
-    between = (roots[:, 1] - roots[:, 0]).mean(axis=0)
-    between[2] = 0.0
-    if np.linalg.norm(between) < 0.2:
-        between = np.array([1.0, 0.0, 0.0])
+    between = line_between(points)
     side = np.cross((0.0, 0.0, 1.0), between)
     side /= np.linalg.norm(side)
     toward = float(np.dot(side, faces.sum(axis=0)))

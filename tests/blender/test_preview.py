@@ -78,3 +78,17 @@ def test_preview_compose_lays_tiles_side_by_side_and_stacks_rows():
     assert row.shape == (3, 8, 4) and (row[:, 2] == 1.0).all() and (row[:, 3:] == 0.5).all()
     grid = preview.compose([row, row], gap=2, axis=0)
     assert grid.shape == (8, 8, 4) and (grid[3:5] == 1.0).all()
+
+
+def test_preview_camera_sees_two_who_walk_past_each_other_side_by_side():
+    preview = importlib.import_module(sup.ADDON + ".preview")
+    # Person 1 walks along +Y from 2 m behind person 2 to 2 m past it (the mean offset is 0);
+    # person 2 stands 0.3 m to its side. Points [T, 2, 1, 3].
+    t = np.linspace(-2.0, 2.0, 41)
+    p1 = np.stack([np.zeros_like(t), t, np.ones_like(t)], axis=1)
+    p2 = np.tile([0.3, 0.0, 1.0], (len(t), 1))
+    points = np.stack([p1, p2], axis=1)[:, :, None, :]
+    line = preview.line_between(points)
+    assert abs(abs(line[1]) - 1.0) < 0.05, f"the line between them is {line}, not along Y"
+    view = preview.view_direction(points, np.zeros((2, 3)))
+    assert abs(view[1]) < np.sin(np.radians(30.0)) + 0.02, f"the camera looks along the line: {view}"
