@@ -23,7 +23,9 @@
 // database (default_wordnet_dir()) is loaded at the first call that needs it; when it is missing
 // or corrupt, every result carries a warning naming the file and the words are read as written.
 //
-// Same seed and inputs -> the same interaction, bit for bit, on the same machine. A loaded
+// Same seed and inputs -> the same interaction, bit for bit, on the same machine with the same
+// thread count (--threads / set_num_threads): another thread count changes the order of float
+// sums in the matrix products, and positions by up to about 1e-7 m. A loaded
 // Pipeline is immutable: concurrent generate / edit calls are safe and give what sequential calls
 // give. Errors: InvalidArgument naming the field and the allowed range; Cancelled when the
 // progress callback returns false.
