@@ -248,20 +248,56 @@ GenerateResult Pipeline::generate(const GenerateOptions& o, const ProgressCallba
   return result;
 }
 
+// A long interaction (a sequence's take) is edited through the window of the model's longest
+// length around the region, spliced back: the frames outside the window are the source's.
+GenerateResult Pipeline::edit_window(const Interaction& source, const EditOptions& o,
+                                     const ProgressCallback& progress) const {
+  const int64_t T = source.n_frames(), len = o.end - o.start, window = max_frames();
+  if (len > window) {
+    throw InvalidArgument("the region [" + std::to_string(o.start) + ", " + std::to_string(o.end) + ") has " +
+                          std::to_string(len) + " frames; this model edits at most " + std::to_string(window) +
+                          " frames at once");
+  }
+  const int64_t first = std::clamp(o.start - (window - len) / 2, int64_t{0}, T - window);
+  Interaction part = source;
+  part.joints = source.joints.slice(1, first, first + window).contiguous();
+  part.rotations = source.rotations.slice(1, first, first + window).contiguous();
+  part.contacts = source.contacts.slice(1, first, first + window).contiguous();
+  part.segments.clear();
+  EditOptions inside = o;
+  inside.start -= first;
+  inside.end -= first;
+  GenerateResult r = edit(part, inside, progress);
+  Interaction& edited = r.interactions.front();
+  Interaction out = source;
+  out.joints = source.joints.clone();
+  out.rotations = source.rotations.clone();
+  out.contacts = source.contacts.clone();
+  out.joints.slice(1, first, first + window).copy_(edited.joints);
+  out.rotations.slice(1, first, first + window).copy_(edited.rotations);
+  out.contacts.slice(1, first, first + window).copy_(edited.contacts);
+  out.text = edited.text;
+  out.reading = edited.reading;
+  out.seed = edited.seed;
+  edited = std::move(out);
+  return r;
+}
+
 GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
                               const ProgressCallback& progress) const {
   const GeneratorModel& m = *model_;
   const Reporter report(progress);
   source.validate();
   const int64_t T = source.n_frames();
-  if (T < min_frames() || T > max_frames()) {
-    throw InvalidArgument("the interaction has " + std::to_string(T) + " frames; this model edits [" +
-                          std::to_string(min_frames()) + ", " + std::to_string(max_frames()) + "] frames");
+  if (T < min_frames()) {
+    throw InvalidArgument("the interaction has " + std::to_string(T) + " frames; this model edits at least " +
+                          std::to_string(min_frames()) + " frames");
   }
   if (o.start < 0 || o.end > T || o.start >= o.end) {
     throw InvalidArgument("the region [" + std::to_string(o.start) + ", " + std::to_string(o.end) +
                           ") must satisfy 0 <= start < end <= " + std::to_string(T) + " (the frame count)");
   }
+  if (T > max_frames()) return edit_window(source, o, progress);
   check_sampling(o.sampling, m.tmt->config().n_codes);
 
   c10::InferenceMode inference;

@@ -78,6 +78,29 @@ TEST(Sequence, LongerThanOneGenerationIsMadeWindowByWindow) {
   EXPECT_EQ(x.segments[0].end, want - 30);
 }
 
+// A take longer than one generation is edited as a short one: the region regenerated, the rest kept.
+TEST(Sequence, ALongTakeIsEditedThroughTheWindowAroundTheRegion) {
+  SequenceOptions o = three();
+  const double longest = tiny().max_frames() / tiny().fps();
+  o.segments = {{"two people walk side by side", longest}, {"they wave", longest}};
+  const Interaction x = generate_sequence(tiny(), o).interactions[0];
+  ASSERT_GT(x.n_frames(), tiny().max_frames());
+  EditOptions e;
+  e.text = "two people hug";
+  e.start = x.n_frames() - 200;
+  e.end = x.n_frames() - 140;
+  e.sampling.iterations = 2;
+  const Interaction y = tiny().edit(x, e).interactions[0];
+  ASSERT_EQ(y.n_frames(), x.n_frames());
+  EXPECT_TRUE(y.joints.slice(1, 0, e.start).equal(x.joints.slice(1, 0, e.start)));
+  EXPECT_TRUE(y.joints.slice(1, e.end).equal(x.joints.slice(1, e.end)));
+  EXPECT_FALSE(y.joints.slice(1, e.start, e.end).equal(x.joints.slice(1, e.start, e.end)));
+  EXPECT_EQ(y.segments.size(), 2u);
+  e.start = 0;
+  e.end = x.n_frames();
+  EXPECT_NE(invalid_message([&] { tiny().edit(x, e); }).find("at most"), std::string::npos);
+}
+
 TEST(Sequence, OnePersonActsWhileTheOtherGoesOn) {
   SequenceOptions o = three();
   o.segments[1].persons = EditPersons::second;

@@ -93,7 +93,8 @@ class Pipeline {
   explicit Pipeline(std::shared_ptr<const GeneratorModel> model);
 
   GenerateResult generate(const GenerateOptions& options, const ProgressCallback& progress = {}) const;
-  // The source must have between min_frames() and max_frames() frames.
+  // The source must have at least min_frames() frames; a longer one than max_frames() (a sequence's
+  // take) is edited through the window of max_frames() frames around the region, which must fit it.
   GenerateResult edit(const Interaction& source, const EditOptions& options,
                       const ProgressCallback& progress = {}) const;
 
@@ -111,6 +112,8 @@ class Pipeline {
   const GeneratorModel& model() const { return *model_; }
 
  private:
+  GenerateResult edit_window(const Interaction& source, const EditOptions& options,
+                             const ProgressCallback& progress) const;
   std::shared_ptr<const GeneratorModel> model_;
   std::shared_ptr<FrontEndSlot> front_end_;
 };
