@@ -11,6 +11,7 @@
 #include "hitmm/motion/interaction.h"
 #include "hitmm/motion/interaction_io.h"
 #include "hitmm/motion/skeleton.h"
+#include "hitmm/sample/pipeline.h"
 
 namespace hitmm::py_bind {
 
@@ -18,8 +19,10 @@ namespace {
 
 using release = py::call_guard<py::gil_scoped_release>;
 
-Interaction make_interaction(const py::object& joints, const std::string& text, int64_t seed,
+Interaction make_interaction(const py::object& joints, const py::object& text_object, const py::object& seed_object,
                              double fps, const py::object& rotations, const py::object& contacts) {
+  const std::string text = text_arg(text_object, "text");
+  const int64_t seed = int_arg(seed_object, "seed", -1, static_cast<int64_t>(max_seed));
   at::Tensor j = numpy_to_tensor(joints, "joints");
   at::Tensor r = rotations.is_none() ? at::Tensor() : numpy_to_tensor(rotations, "rotations");
   at::Tensor c = contacts.is_none() ? at::Tensor() : numpy_to_tensor(contacts, "contacts");
@@ -92,17 +95,18 @@ void bind_interaction(py::module_& m) {
         "Reads an Interaction from JSON text (the schema of save_json); source_name names the "
         "text in error messages.");
   m.def("convert_pair", [](const std::string& bvh1, const std::string& bvh2, double fps,
-                           double metres_per_unit, bool skip_first_frame, const std::string& text) {
+                           double metres_per_unit, bool skip_first_frame, const py::object& text) {
           CmuPairOptions o;
           o.fps = fps;
           o.metres_per_unit = metres_per_unit;
           o.skip_first_frame = skip_first_frame;
-          o.text = text;
+          o.text = text_arg(text, "text");
+          py::gil_scoped_release unlocked;
           return import_cmu_pair(bvh1, bvh2, o);
         },
         py::arg("bvh1"), py::arg("bvh2"), py::arg("fps") = 30.0,
         py::arg("metres_per_unit") = 0.056444, py::arg("skip_first_frame") = true,
-        py::arg("text") = "", release(),
+        py::arg("text") = "",
         "Two BVH files of people recorded together (CMU skeleton) -> an Interaction.");
   m.def("read_interhuman_clip", &read_interhuman_clip, py::arg("root"), py::arg("id"), release(),
         "Reads one clip of an InterHuman-format folder.");

@@ -3,6 +3,8 @@
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
+#include <limits>
+
 #include "bindings.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/sample/model_dir.h"
@@ -13,14 +15,17 @@ namespace hitmm::py_bind {
 
 namespace {
 
-SamplingOptions sampling(int64_t iterations, double cfg_tmt, double cfg_trt, double temperature, int64_t top_k,
-                         double choice_noise) {
+constexpr int64_t int64_max = std::numeric_limits<int64_t>::max();
+constexpr int64_t int64_min = std::numeric_limits<int64_t>::min();
+
+SamplingOptions sampling(const py::object& iterations, double cfg_tmt, double cfg_trt, double temperature,
+                         const py::object& top_k, double choice_noise) {
   SamplingOptions s;
-  s.iterations = iterations;
+  s.iterations = int_arg(iterations, "iterations", 1, 100);
   s.cfg_tmt = cfg_tmt;
   s.cfg_trt = cfg_trt;
   s.temperature = temperature;
-  s.top_k = top_k;
+  s.top_k = int_arg(top_k, "top_k", 0, 1000000000);
   s.choice_noise = choice_noise;
   return s;
 }
@@ -62,17 +67,18 @@ void bind_pipeline(py::module_& m) {
            py::arg("model_dir") = "")
       .def(
           "generate",
-          [](const Pipeline& p, const std::string& text, int64_t frames, double seconds, uint64_t seed,
-             int64_t variations, int64_t iterations, double cfg_tmt, double cfg_trt, double temperature,
-             int64_t top_k, double choice_noise, const py::object& progress, bool wordnet, bool refine) {
+          [](const Pipeline& p, const py::object& text, const py::object& frames, double seconds,
+             const py::object& seed, const py::object& variations, const py::object& iterations, double cfg_tmt,
+             double cfg_trt, double temperature, const py::object& top_k, double choice_noise,
+             const py::object& progress, bool wordnet, bool refine) {
             GenerateOptions o;
             o.refine = refine;
-            o.text = text;
+            o.text = text_arg(text, "text");
             o.wordnet = wordnet;
-            o.frames = frames;
+            o.frames = int_arg(frames, "frames", 0, int64_max);
             o.seconds = seconds;
-            o.seed = seed;
-            o.variations = variations;
+            o.seed = seed_arg(seed);
+            o.variations = int_arg(variations, "variations", 1, max_variations);
             o.sampling = sampling(iterations, cfg_tmt, cfg_trt, temperature, top_k, choice_noise);
             auto callback = progress_of(progress);
             GenerateResult r;
@@ -88,17 +94,18 @@ void bind_pipeline(py::module_& m) {
           "-> ([Interaction], [warning], reading {text, mappings [(word, as)], unknown, description}); refine: contact refinement after decoding")
       .def(
           "edit",
-          [](const Pipeline& p, const Interaction& source, const std::string& text, int64_t start, int64_t end,
-             const std::string& persons, uint64_t seed, int64_t iterations, double cfg_tmt, double cfg_trt,
-             double temperature, int64_t top_k, double choice_noise, const py::object& progress, bool wordnet, bool refine) {
+          [](const Pipeline& p, const Interaction& source, const py::object& text, const py::object& start,
+             const py::object& end, const std::string& persons, const py::object& seed, const py::object& iterations,
+             double cfg_tmt, double cfg_trt, double temperature, const py::object& top_k, double choice_noise,
+             const py::object& progress, bool wordnet, bool refine) {
             EditOptions o;
             o.refine = refine;
-            o.text = text;
+            o.text = text_arg(text, "text");
             o.wordnet = wordnet;
-            o.start = start;
-            o.end = end;
+            o.start = int_arg(start, "start", int64_min, int64_max);
+            o.end = int_arg(end, "end", int64_min, int64_max);
             o.persons = parse_edit_persons(persons);
-            o.seed = seed;
+            o.seed = seed_arg(seed);
             o.sampling = sampling(iterations, cfg_tmt, cfg_trt, temperature, top_k, choice_noise);
             auto callback = progress_of(progress);
             GenerateResult r;
@@ -114,19 +121,19 @@ void bind_pipeline(py::module_& m) {
           py::arg("refine") = true, "-> ([Interaction], [warning], reading); refine: contact refinement inside the region")
       .def(
           "generate_sequence",
-          [](const Pipeline& p, const py::list& segments, uint64_t seed, int64_t iterations, double cfg_tmt,
-             double cfg_trt, double temperature, int64_t top_k, double choice_noise, const py::object& progress,
-             bool wordnet, bool refine) {
+          [](const Pipeline& p, const py::list& segments, const py::object& seed, const py::object& iterations,
+             double cfg_tmt, double cfg_trt, double temperature, const py::object& top_k, double choice_noise,
+             const py::object& progress, bool wordnet, bool refine) {
             SequenceOptions o;
             for (const auto& item : segments) {
               const auto t = item.cast<py::tuple>();  // (text, seconds, persons)
               SequenceSegment s;
-              s.text = t[0].cast<std::string>();
+              s.text = text_arg(t[0], "segment text");
               s.seconds = t[1].cast<double>();
               s.persons = parse_edit_persons(t[2].cast<std::string>());
               o.segments.push_back(s);
             }
-            o.seed = seed;
+            o.seed = seed_arg(seed);
             o.wordnet = wordnet;
             o.refine = refine;
             o.sampling = sampling(iterations, cfg_tmt, cfg_trt, temperature, top_k, choice_noise);
@@ -144,12 +151,13 @@ void bind_pipeline(py::module_& m) {
           "segments [(text, seconds (0: estimated), persons)] -> ([Interaction], [warning], reading)")
       .def(
           "read",
-          [](const Pipeline& p, const std::string& text, bool wordnet) {
+          [](const Pipeline& p, const py::object& text, bool wordnet) {
+            const std::string utf8 = text_arg(text, "text");
             std::vector<std::string> warnings;
             PromptReading r;
             {
               py::gil_scoped_release unlocked;
-              r = p.read(text, wordnet, warnings);
+              r = p.read(utf8, wordnet, warnings);
             }
             return py::make_tuple(reading_dict(r), warnings);
           },

@@ -15,6 +15,14 @@ py::array tensor_to_numpy(const at::Tensor& tensor);
 // A float32 tensor copied from any numeric numpy array (or nested sequence).
 at::Tensor numpy_to_tensor(const py::object& array, const char* name);
 
+// A Python int in [lo, hi] as int64; ValueError (InvalidArgument) naming the argument when it is
+// not an integer or lies outside the range, however large it is.
+int64_t int_arg(const py::handle& value, const char* name, int64_t lo, int64_t hi);
+// A seed in [0, 2^63-1] (hitmm::max_seed).
+uint64_t seed_arg(const py::handle& value);
+// A Python str as UTF-8; ValueError naming the argument for a lone surrogate or another type.
+std::string text_arg(const py::handle& value, const char* name);
+
 void bind_motion(py::module_& m);
 void bind_pipeline(py::module_& m);
 

@@ -5,6 +5,7 @@
 #include "hitmm/core/errors.h"
 #include "hitmm/core/runtime.h"
 #include "hitmm/sample/mask_sampler.h"
+#include "hitmm/sample/pipeline.h"
 
 namespace hitmm::py_bind {
 
@@ -27,6 +28,35 @@ at::Tensor numpy_to_tensor(const py::object& object, const char* name) {
   if (!array) throw InvalidArgument(std::string(name) + " must be a numeric array");
   std::vector<int64_t> shape(array.shape(), array.shape() + array.ndim());
   return at::from_blob(const_cast<float*>(array.data()), shape, at::kFloat).clone();
+}
+
+int64_t int_arg(const py::handle& value, const char* name, int64_t lo, int64_t hi) {
+  const std::string range = " is outside the allowed range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  if (!PyLong_Check(value.ptr())) {
+    throw InvalidArgument(std::string(name) + " must be an integer in [" + std::to_string(lo) + ", " +
+                          std::to_string(hi) + "], not " + std::string(py::str(value.get_type().attr("__name__"))));
+  }
+  int overflow = 0;
+  const long long n = PyLong_AsLongLongAndOverflow(value.ptr(), &overflow);
+  if (overflow != 0 || n < lo || n > hi) throw InvalidArgument(std::string(name) + " = " + std::string(py::str(value)) + range);
+  return n;
+}
+
+uint64_t seed_arg(const py::handle& value) {
+  return static_cast<uint64_t>(int_arg(value, "seed", 0, static_cast<int64_t>(max_seed)));
+}
+
+std::string text_arg(const py::handle& value, const char* name) {
+  if (!PyUnicode_Check(value.ptr())) {
+    throw InvalidArgument(std::string(name) + " must be a str, not " + std::string(py::str(value.get_type().attr("__name__"))));
+  }
+  Py_ssize_t size = 0;
+  const char* utf8 = PyUnicode_AsUTF8AndSize(value.ptr(), &size);
+  if (utf8 == nullptr) {
+    PyErr_Clear();
+    throw InvalidArgument(std::string(name) + ": not encodable as UTF-8 (a lone surrogate?); UTF-8 text is required");
+  }
+  return std::string(utf8, static_cast<size_t>(size));
 }
 
 }  // namespace hitmm::py_bind
@@ -54,8 +84,11 @@ PYBIND11_MODULE(_hitmm, m) {
   });
 
   hitmm::init_runtime();
-  m.def("set_num_threads", &hitmm::set_num_threads, py::arg("n"),
-        "Sets libtorch's intra-op thread count (n >= 1).");
+  m.def("set_num_threads",
+        [](const py::object& n) {
+          hitmm::set_num_threads(static_cast<int>(hitmm::py_bind::int_arg(n, "n", 1, hitmm::max_threads)));
+        },
+        py::arg("n"), "Sets libtorch's intra-op thread count, n in [1, 1024] (ValueError otherwise).");
   m.def("num_threads", &hitmm::num_threads, "libtorch's intra-op thread count.");
   const hitmm::SamplingOptions defaults;
   m.attr("SAMPLING_DEFAULTS") = py::dict(

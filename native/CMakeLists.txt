@@ -11,6 +11,7 @@ add_library(hitmm_core STATIC
   core/json_fields.cpp
   core/parallel.cpp
   core/text_lines.cpp
+  core/utf8.cpp
 )
 target_include_directories(hitmm_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 
 extern char** environ;
@@ -103,7 +104,7 @@ BlenderRun run_blender_script(const std::string& blender, const std::string& scr
   }
   BlenderRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  run.log = read_file(log_name);
+  run.log = read_file(log_name, file_limits::text_list);
   ::unlink(log_name.c_str());
   return run;
 }

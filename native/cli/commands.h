@@ -11,8 +11,9 @@ struct SamplingOptions;
 
 namespace hitmm::cli {
 
-// Runs a subcommand's body: a hitmm::Error is printed as "hitmm <command>: <message>" and exits 2;
-// any other exception exits 1 with an "internal error" message. Never lets an exception escape.
+// Runs a subcommand's body: a hitmm::Error, or a std::filesystem error (named by its path), is
+// printed as "hitmm <command>: <message>" and exits 2; any other exception exits 1 with an
+// "internal error" message. Never lets an exception escape.
 void run_guarded(const std::string& command, const std::function<void()>& body);
 
 // --iterations, --cfg-tmt, --cfg-trt, --temperature, --top-k, --choice-noise (generate, edit, eval).

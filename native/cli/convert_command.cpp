@@ -8,6 +8,7 @@
 #include "hitmm/data/cmu_pair.h"
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/motion/interaction_io.h"
 
@@ -29,7 +30,7 @@ struct ConvertArgs {
 // Appends id to <root>/<split>.txt unless it is listed already.
 void add_to_split(const std::string& root, const std::string& split, const std::string& id) {
   const auto path = (std::filesystem::path(root) / (split + ".txt")).string();
-  std::string list = std::filesystem::exists(path) ? read_file(path) : "";
+  std::string list = std::filesystem::exists(path) ? read_file(path, file_limits::text_list) : "";
   std::istringstream lines(list);
   for (std::string line; std::getline(lines, line);) {
     if (line == id) return;

@@ -83,6 +83,17 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// --seed: digits only, in [0, max_seed] (CLI11 alone would read -1 as 2^64-1).
+CLI::Validator seed_range() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        const bool digits = !value.empty() && value.size() <= 19 && value.find_first_not_of("0123456789") == std::string::npos;
+        if (digits && std::stoull(value) <= max_seed) return "";
+        return "seed = " + value + " is outside the allowed range [0, " + std::to_string(max_seed) + "] (0 to 2^63-1)";
+      },
+      "SEED in [0, 2^63-1]");
+}
+
 }  // namespace
 
 void add_sampling_options(CLI::App& cmd, SamplingOptions& s) {
@@ -154,7 +165,7 @@ void add_generate_command(CLI::App& app) {
   auto* seconds = cmd->add_option("--seconds", seq->seconds,
                                   "duration (default: estimated from the text); with --then once, or once per segment");
   cmd->add_option("--frames", o->frames, "duration in frames at 30 fps")->excludes(seconds);
-  cmd->add_option("--seed", o->seed, "the same seed gives the same interaction")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "the same seed gives the same interaction")->capture_default_str()->check(seed_range());
   cmd->add_option("--variations", o->variations, "how many interactions [1, 64]")->capture_default_str();
   cmd->add_option("--model", *model, "a model folder (default: the bundled model)");
   cmd->add_option("--out", *out, "FILE.json, FILE.bvh (one per person) or FILE.npy")->required();
@@ -199,7 +210,7 @@ void add_edit_command(CLI::App& app) {
   cmd->add_option("--from", o->start, "first frame of the region")->required();
   cmd->add_option("--to", o->end, "one past the last frame of the region")->required();
   cmd->add_option("--persons", *persons, "both, first or second (the other is kept)")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "the same seed gives the same edit")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "the same seed gives the same edit")->capture_default_str()->check(seed_range());
   cmd->add_option("--model", *model, "a model folder (default: the bundled model)");
   cmd->add_option("--out", *out, "FILE.json, FILE.bvh or FILE.npy")->required();
   add_wordnet_flag(*cmd, o->wordnet);

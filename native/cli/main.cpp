@@ -1,5 +1,6 @@
 // hitmm: text -> two-person interaction, and the tools around it.
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -18,6 +19,9 @@ void run_guarded(const std::string& command, const std::function<void()>& body) 
     throw CLI::RuntimeError(2);
   } catch (const CLI::Error&) {
     throw;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "hitmm " << command << ": cannot use '" << e.path1().string() << "': " << e.code().message() << "\n";
+    throw CLI::RuntimeError(2);
   } catch (const std::exception& e) {
     std::cerr << "hitmm " << command << ": internal error: " << e.what() << "\n";
     throw CLI::RuntimeError(1);
@@ -32,7 +36,7 @@ int main(int argc, char** argv) {
   int threads = 0;
   app.add_option("--threads", threads,
                  "intra-op threads (default: HITMM_NUM_THREADS, or the number of cores)")
-      ->check(CLI::Range(1, 1024));
+      ->check(CLI::Range(1, hitmm::max_threads));
   app.require_subcommand(1);
   app.parse_complete_callback([&threads] {
     hitmm::cli::run_guarded("", [&threads] {
@@ -52,7 +56,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0, a failed command its own status; a value CLI11 itself refuses
+    // (a malformed number, one outside an option's range, an unknown option) is bad input: 2.
+    const int status = app.exit(e);
+    const bool bad_input = status != 0 && dynamic_cast<const CLI::RuntimeError*>(&e) == nullptr;
+    return bad_input ? 2 : status;
   }
   return 0;
 }

@@ -4,8 +4,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <signal.h>
+
 #include <atomic>
 #include <cerrno>
+#include <filesystem>
 #include <system_error>
 
 #include "hitmm/core/errors.h"
@@ -53,6 +56,11 @@ int fill_temp_file(int fd, const std::string& bytes) {
 
 void write_file_atomic(const std::string& path, const std::string& bytes) {
   if (path.empty()) throw IoError("cannot write a file with an empty path");
+  struct stat existing {};
+  if (::stat(path.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode)) {
+    throw IoError("cannot write '" + path + "': it exists and is not a regular file (a device, a FIFO or a "
+                  "directory), which would be replaced");
+  }
   const std::string temp = temp_path_for(path);
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) throw_io("cannot write", path, errno);
@@ -64,14 +72,87 @@ void write_file_atomic(const std::string& path, const std::string& bytes) {
   }
 }
 
-std::string read_file(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+namespace {
+
+// The writer's pid of a name "<target>.tmp.<pid>.<n>" that write_file_atomic makes, or -1.
+long temp_file_writer(const std::string& name) {
+  const size_t tag = name.rfind(".tmp.");
+  if (tag == std::string::npos || tag == 0) return -1;
+  const std::string rest = name.substr(tag + 5);
+  const size_t dot = rest.find('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == rest.size()) return -1;
+  const std::string pid = rest.substr(0, dot), n = rest.substr(dot + 1);
+  if (pid.size() > 9 || pid.find_first_not_of("0123456789") != std::string::npos ||
+      n.find_first_not_of("0123456789") != std::string::npos) {
+    return -1;
+  }
+  return std::stol(pid);
+}
+
+bool process_runs(long pid) { return pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM; }
+
+}  // namespace
+
+std::vector<std::string> remove_orphaned_temp_files(const std::string& dir) {
+  std::vector<std::string> removed;
+  std::error_code error;
+  std::filesystem::directory_iterator it(dir, error), end;
+  for (; !error && it != end; it.increment(error)) {
+    std::error_code ignored;
+    const long pid = temp_file_writer(it->path().filename().string());
+    if (pid <= 0 || process_runs(pid) || !it->is_regular_file(ignored)) continue;
+    if (std::filesystem::remove(it->path(), ignored)) removed.push_back(it->path().string());
+  }
+  return removed;
+}
+
+namespace {
+
+std::string size_text(std::uint64_t bytes) {
+  constexpr std::uint64_t mib = std::uint64_t{1} << 20;
+  if (bytes >= mib && bytes % mib == 0) return std::to_string(bytes / mib) + " MiB";
+  return std::to_string(bytes) + " bytes";
+}
+
+[[noreturn]] void throw_too_large(const std::string& path, std::uint64_t max_bytes) {
+  throw FormatError("cannot read '" + path + "': the file is larger than the " + size_text(max_bytes) +
+                    " this kind of file may have");
+}
+
+// Opens `path` for reading after the checks of read_file; the caller closes the descriptor.
+int open_bounded(const std::string& path, std::uint64_t max_bytes, struct stat& info) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) throw_io("cannot read", path, errno);
-  struct stat info {};
-  if (::fstat(fd, &info) == 0 && S_ISDIR(info.st_mode)) {
+  if (::fstat(fd, &info) != 0) {
+    const int error_number = errno;
+    ::close(fd);
+    throw_io("cannot read", path, error_number);
+  }
+  if (S_ISDIR(info.st_mode)) {
     ::close(fd);
     throw_io("cannot read", path, EISDIR);
   }
+  if (!S_ISREG(info.st_mode)) {
+    ::close(fd);
+    throw IoError("cannot read '" + path + "': not a regular file (a device, a FIFO or a socket)");
+  }
+  if (static_cast<std::uint64_t>(info.st_size) > max_bytes) {
+    ::close(fd);
+    throw_too_large(path, max_bytes);
+  }
+  return fd;
+}
+
+}  // namespace
+
+void check_file_to_read(const std::string& path, std::uint64_t max_bytes) {
+  struct stat info {};
+  ::close(open_bounded(path, max_bytes, info));
+}
+
+std::string read_file(const std::string& path, std::uint64_t max_bytes) {
+  struct stat info {};
+  const int fd = open_bounded(path, max_bytes, info);
   std::string bytes;
   if (info.st_size > 0) bytes.reserve(static_cast<size_t>(info.st_size));
   char buffer[1 << 16];
@@ -83,6 +164,10 @@ std::string read_file(const std::string& path) {
       const int error_number = errno;
       ::close(fd);
       throw_io("cannot read", path, error_number);
+    }
+    if (bytes.size() + static_cast<size_t>(n) > max_bytes) {  // a file that grew while read
+      ::close(fd);
+      throw_too_large(path, max_bytes);
     }
     bytes.append(buffer, static_cast<size_t>(n));
   }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 
 namespace hitmm {
@@ -56,7 +57,7 @@ void write_checked_file(const std::string& path, const std::string& kind, int ve
 }
 
 std::string read_checked_file(const std::string& path, const std::string& kind, int version) {
-  const std::string bytes = read_file(path);
+  const std::string bytes = read_file(path, file_limits::checkpoint);
   size_t newline = 0;
   const Json header = read_header(bytes, path, kind, newline);
   const std::string found = header["kind"].get<std::string>();

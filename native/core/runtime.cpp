@@ -24,7 +24,7 @@ int threads_from_environment() {
   if (value != nullptr && *value != '\0') {
     char* end = nullptr;
     long n = std::strtol(value, &end, 10);
-    if (*end != '\0' || n < 1 || n > 1024) {
+    if (*end != '\0' || n < 1 || n > max_threads) {
       throw InvalidArgument("HITMM_NUM_THREADS='" + std::string(value) +
                             "' is not allowed: give a whole number from 1 to 1024");
     }
@@ -42,8 +42,9 @@ void init_runtime() {
 }
 
 void set_num_threads(int n) {
-  if (n < 1) {
-    throw InvalidArgument("num_threads=" + std::to_string(n) + " is not allowed: it must be >= 1");
+  if (n < 1 || n > max_threads) {
+    throw InvalidArgument("num_threads = " + std::to_string(n) + " is outside the allowed range [1, " +
+                          std::to_string(max_threads) + "]");
   }
   at::set_num_threads(n);
 }

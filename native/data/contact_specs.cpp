@@ -10,6 +10,7 @@
 #include "hitmm/data/interaction_accuracy.h"
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/core/text_lines.h"
 #include "hitmm/motion/skeleton.h"
@@ -21,7 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Non-empty lines of a file, without a trailing '\r'.
-std::vector<std::string> lines_of(const std::string& path) { return nonempty_lines(read_file(path)); }
+std::vector<std::string> lines_of(const std::string& path) { return nonempty_lines(read_file(path, file_limits::text_list)); }
 
 int64_t parse_integer(const std::string& cell, const std::string& path, const std::string& line) {
   size_t used = 0;

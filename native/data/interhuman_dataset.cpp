@@ -9,6 +9,7 @@
 
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
 
@@ -19,7 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::vector<std::string> read_id_list(const std::string& path) {
-  std::istringstream in(read_file(path));
+  std::istringstream in(read_file(path, file_limits::text_list));
   std::vector<std::string> ids;
   for (std::string line; std::getline(in, line);) {
     line.erase(line.find_last_not_of(" \t\r") + 1);
@@ -99,10 +100,15 @@ InterHumanDataset InterHumanDataset::load(const DatasetOptions& options) {
         throw FormatError(message);
       }
       data.problems_.push_back(message);
+      if (options.warnings) *options.warnings << "warning: " << options.root << ": skipped " << message << "\n";
     }
   }
   if (data.clips_.empty()) {
-    throw FormatError(options.root + ": the " + options.split + " split holds no usable clips");
+    std::string why;
+    if (!data.problems_.empty()) {
+      why = ": all " + std::to_string(data.problems_.size()) + " were refused, the first because " + data.problems_[0];
+    }
+    throw FormatError(options.root + ": the " + options.split + " split holds no usable clips" + why);
   }
   return data;
 }

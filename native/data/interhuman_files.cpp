@@ -6,6 +6,7 @@
 #include <ATen/ATen.h>
 
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/motion/kinematics.h"
@@ -87,7 +88,7 @@ void write_interhuman_clip(const std::string& root, const std::string& id,
 }
 
 std::vector<std::string> read_captions(const std::string& path) {
-  std::istringstream in(read_file(path));
+  std::istringstream in(read_file(path, file_limits::text_list));
   std::vector<std::string> captions;
   for (std::string line; std::getline(in, line);) {
     if (!line.empty() && line.back() == '\r') line.pop_back();

@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/motion/bvh.h"
 #include "hitmm/core/errors.h"
 
@@ -505,6 +506,6 @@ BvhData parse_bvh(const std::string& text, const std::string& source_name) {
   return BvhParser(text, source_name).parse();
 }
 
-BvhData read_bvh(const std::string& path) { return parse_bvh(read_file(path), path); }
+BvhData read_bvh(const std::string& path) { return parse_bvh(read_file(path, file_limits::bvh), path); }
 
 }  // namespace hitmm

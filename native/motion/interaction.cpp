@@ -7,10 +7,24 @@
 #include "hitmm/motion/kinematics.h"
 #include "hitmm/motion/skeleton.h"
 #include "hitmm/core/tensor_checks.h"
+#include "hitmm/core/utf8.h"
 
 namespace hitmm {
 
 int64_t Interaction::n_frames() const { return joints.defined() && joints.dim() > 1 ? joints.size(1) : 0; }
+
+namespace {
+
+constexpr double min_quaternion_norm = 1e-6;
+
+void check_utf8(const std::string& text, const std::string& field) {
+  const std::size_t bad = first_invalid_utf8(text);
+  if (bad != std::string::npos) {
+    throw InvalidArgument(field + ": invalid UTF-8 at byte " + std::to_string(bad) + "; UTF-8 is required");
+  }
+}
+
+}  // namespace
 
 void Interaction::validate() const {
   expect_shape(joints, {n_persons, -1, n_joints, 3}, "joints");
@@ -27,6 +41,19 @@ void Interaction::validate() const {
   if (!(fps > 0 && fps <= 1000)) {
     throw InvalidArgument("fps=" + std::to_string(fps) + " is not allowed: it must be in (0, 1000]");
   }
+  const at::Tensor zero = rotations.norm(2, -1) < min_quaternion_norm;  // [P, T, 22]
+  if (zero.any().item<bool>()) {
+    const at::Tensor at = zero.nonzero()[0];
+    throw InvalidArgument("rotations: person " + std::to_string(at[0].item<int64_t>()) + ", frame " +
+                          std::to_string(at[1].item<int64_t>()) + ", joint " + std::to_string(at[2].item<int64_t>()) +
+                          " is a zero quaternion; every rotation must have a length of at least 1e-6");
+  }
+  if (seed < -1) {
+    throw InvalidArgument("seed = " + std::to_string(seed) + " is not allowed: -1 (not generated) or [0, 2^63-1]");
+  }
+  check_utf8(text, "text");
+  check_utf8(reading, "reading");
+  for (size_t i = 0; i < segments.size(); ++i) check_utf8(segments[i].text, "segments[" + std::to_string(i) + "].text");
 }
 
 at::Tensor Interaction::offsets(int person) const {

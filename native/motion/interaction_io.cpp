@@ -1,12 +1,14 @@
 #include "hitmm/motion/interaction_io.h"
 
 #include <cmath>
+#include <cstdint>
 #include <functional>
 
 #include <ATen/ATen.h>
 #include <nlohmann/json.hpp>
 
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/motion/bvh.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
@@ -69,6 +71,20 @@ at::Tensor flat(const json& value, const std::vector<int64_t>& shape, const std:
   return at::tensor(out, at::kFloat).reshape(shape);
 }
 
+// An optional number field (FormatError naming it when it has another type).
+double number_field(const json& j, const std::string& key, double fallback, const std::string& source) {
+  if (!j.contains(key)) return fallback;
+  if (!j[key].is_number()) throw FormatError(source + ": \"" + key + "\" = " + j[key].dump() + " must be a number");
+  return j[key].get<double>();
+}
+
+// An optional string field ("" when absent).
+std::string string_field(const json& j, const std::string& key, const std::string& source) {
+  if (!j.contains(key)) return "";
+  if (!j[key].is_string()) throw FormatError(source + ": \"" + key + "\" must be a string");
+  return j[key].get<std::string>();
+}
+
 // "segments": [{"text", "first", "end", "persons"}], in order, inside [0, T).
 std::vector<InteractionSegment> read_segments(const json& list, int64_t T, const std::string& source) {
   if (!list.is_array()) throw FormatError(source + ": \"segments\" must be an array");
@@ -105,7 +121,7 @@ std::vector<InteractionSegment> read_segments(const json& list, int64_t T, const
 }  // namespace
 
 std::string interaction_to_json(const Interaction& in) {
-  in.validate();
+  in.validate();  // texts are UTF-8, so dump() below cannot fail
   json j;
   j["format"] = "hitmm.interaction";
   j["version"] = 1;
@@ -141,26 +157,35 @@ Interaction interaction_from_json(const std::string& text, const std::string& so
   } catch (const json::exception& e) {
     throw FormatError(source + ": not valid JSON (" + e.what() + ")");
   }
-  if (!j.is_object() || j.value("format", "") != "hitmm.interaction") {
+  if (!j.is_object() || j.value("format", json()) != "hitmm.interaction") {
     throw FormatError(source + ": not a hitmm interaction (\"format\" must be \"hitmm.interaction\")");
   }
-  if (j.value("version", 0) != 1) {
-    throw FormatError(source + ": interaction version is not supported (only 1)");
+  if (!j.contains("version") || !j["version"].is_number_integer() || j["version"] != 1) {
+    throw FormatError(source + ": \"version\" = " + (j.contains("version") ? j["version"].dump() : "missing") +
+                      " is not supported (only the integer 1)");
   }
   try {
     const auto& persons = j.at("persons");
     if (!persons.is_array() || persons.size() != n_persons) {
       throw FormatError(source + ": \"persons\" must be an array of 2 persons");
     }
+    if (!persons[0].is_object() || !persons[0].contains("joints")) {
+      throw FormatError(source + ": persons[0] must be an object with \"joints\"");
+    }
     const auto& first = persons[0].at("joints");
     if (!first.is_array() || first.size() < 2) {
       throw FormatError(source + ": persons[0].joints must hold at least 2 frames");
     }
     const int64_t T = static_cast<int64_t>(first.size());
+    if (j.contains("n_frames") && (!j["n_frames"].is_number_integer() || j["n_frames"] != T)) {
+      throw FormatError(source + ": \"n_frames\" = " + j["n_frames"].dump() + " disagrees with the " +
+                        std::to_string(T) + " frames of persons[0].joints");
+    }
     std::vector<at::Tensor> joints, rotations, contacts;
     bool complete = true;
     for (int p = 0; p < n_persons; ++p) {
       const std::string where = source + ": persons[" + std::to_string(p) + "]";
+      if (!persons[p].is_object()) throw FormatError(where + " must be an object");
       joints.push_back(flat(persons[p].at("joints"), {T, n_joints, 3}, where + ".joints"));
       complete = complete && persons[p].contains("rotations") && persons[p].contains("contacts");
       if (complete) {
@@ -168,9 +193,22 @@ Interaction interaction_from_json(const std::string& text, const std::string& so
         contacts.push_back(flat(persons[p]["contacts"], {T, 4}, where + ".contacts"));
       }
     }
-    const double fps = j.value("fps", 30.0);
-    Interaction out = Interaction::from_joints(at::stack(joints), j.value("text", ""),
-                                               j.value("seed", int64_t{-1}), fps);
+    const double fps = number_field(j, "fps", 30.0, source);
+    const std::string text = string_field(j, "text", source);
+    int64_t seed = -1;
+    if (j.contains("seed")) {
+      if (!j["seed"].is_number_integer()) {
+        throw FormatError(source + ": \"seed\" = " + j["seed"].dump() + " must be an integer (-1: not generated)");
+      }
+      seed = j["seed"].is_number_unsigned() && j["seed"].get<uint64_t>() > static_cast<uint64_t>(INT64_MAX)
+                 ? -2
+                 : j["seed"].get<int64_t>();
+      if (seed < -1) {
+        throw FormatError(source + ": \"seed\" = " + j["seed"].dump() +
+                          " is outside the allowed range: -1 (not generated) or [0, 2^63-1]");
+      }
+    }
+    Interaction out = Interaction::from_joints(at::stack(joints), text, seed, fps);
     const auto reading = j.find("reading");
     if (reading != j.end()) {
       if (!reading->is_string()) throw FormatError(source + ": \"reading\" must be a string");
@@ -196,7 +234,7 @@ void save_interaction_json(const Interaction& in, const std::string& path) {
 }
 
 Interaction load_interaction_json(const std::string& path) {
-  return interaction_from_json(read_file(path), path);
+  return interaction_from_json(read_file(path, file_limits::interaction_json), path);
 }
 
 void save_interaction_bvh(const Interaction& in, int person, const std::string& path) {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/core/tensor_checks.h"
 
@@ -107,6 +108,6 @@ Normalizer Normalizer::from_json(const std::string& text, const std::string& sou
 
 void Normalizer::save(const std::string& path) const { write_file_atomic(path, to_json()); }
 
-Normalizer Normalizer::load(const std::string& path) { return from_json(read_file(path), path); }
+Normalizer Normalizer::load(const std::string& path) { return from_json(read_file(path, file_limits::config), path); }
 
 }  // namespace hitmm

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
@@ -257,7 +258,7 @@ std::string header_for(const at::Tensor& array) {
 }  // namespace
 
 at::Tensor read_npy(const std::string& path) {
-  const std::string bytes = read_file(path);
+  const std::string bytes = read_file(path, file_limits::npy);
   size_t data_offset = 0;
   const std::string_view text = header_text(bytes, path, data_offset);
   const NpyHeader header = HeaderParser(text, path).parse();

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <sstream>
 
 #include "hitmm/model/crossover.h"
 #include "hitmm/core/errors.h"
@@ -184,9 +185,17 @@ int64_t Pipeline::max_frames() const {
   return model_->tokenizer->downsampling() * n + 1;
 }
 
+void check_seed(uint64_t seed) {
+  if (seed > max_seed) {
+    throw InvalidArgument("seed = " + std::to_string(seed) + " is outside the allowed range [0, " +
+                          std::to_string(max_seed) + "] (0 to 2^63-1)");
+  }
+}
+
 GenerateResult Pipeline::generate(const GenerateOptions& o, const ProgressCallback& progress) const {
   const GeneratorModel& m = *model_;
   const Reporter report(progress);
+  check_seed(o.seed);
   if (o.variations < 1 || o.variations > max_variations) {
     throw InvalidArgument("variations = " + std::to_string(o.variations) + " is outside the allowed range [1, " +
                           std::to_string(max_variations) + "]");
@@ -252,7 +261,14 @@ GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
                               const ProgressCallback& progress) const {
   const GeneratorModel& m = *model_;
   const Reporter report(progress);
+  check_seed(o.seed);
   source.validate();
+  if (source.fps != m.fps) {
+    std::ostringstream rates;
+    rates << "the interaction is at " << source.fps << " fps; this model edits " << m.fps
+          << " fps interactions only: resample it to " << m.fps << " fps first";
+    throw InvalidArgument(rates.str());
+  }
   const int64_t T = source.n_frames();
   if (T < min_frames() || T > max_frames()) {
     throw InvalidArgument("the interaction has " + std::to_string(T) + " frames; this model edits [" +

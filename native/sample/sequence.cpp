@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/core/json_fields.h"
 #include "hitmm/text/caption_tokenizer.h"
@@ -71,7 +72,7 @@ int64_t frames_for(const Pipeline& p, double seconds) { return static_cast<int64
 }  // namespace
 
 std::vector<SequenceSegment> read_timeline(const std::string& path) {
-  const std::string text = read_file(path);
+  const std::string text = read_file(path, file_limits::config);
   Json list;
   try {
     list = Json::parse(text);
@@ -115,6 +116,10 @@ void SequenceOptions::validate(const Pipeline& pipeline) const {
                           std::to_string(max_sequence_segments));
   }
   sampling.validate();
+  if (seed > max_seed - (segments.size() - 1)) {
+    throw InvalidArgument("seed = " + std::to_string(seed) + " is outside the allowed range [0, " +
+                          std::to_string(max_seed - (segments.size() - 1)) + "] (segment i takes seed + i, at most 2^63-1)");
+  }
   for (size_t i = 0; i < segments.size(); ++i) {
     const SequenceSegment& s = segments[i];
     const std::string where = "segment " + std::to_string(i + 1);

@@ -6,7 +6,9 @@
 #include <fstream>
 #include <utility>
 
+#include "hitmm/core/atomic_file.h"
 #include "hitmm/core/errors.h"
+#include "hitmm/core/file_limits.h"
 
 namespace hitmm {
 
@@ -69,9 +71,7 @@ void BuiltinTextEncoder::save(const std::string& path) const {
 }
 
 BuiltinTextEncoder BuiltinTextEncoder::load(const std::string& path) {
-  if (!std::ifstream(path, std::ios::binary)) {
-    throw IoError("cannot open '" + path + "' for reading");
-  }
+  check_file_to_read(path, file_limits::checkpoint);
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(path);

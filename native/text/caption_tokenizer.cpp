@@ -3,49 +3,11 @@
 #include <cstdint>
 
 #include "hitmm/core/errors.h"
+#include "hitmm/core/utf8.h"
 
 namespace hitmm {
 
 namespace {
-
-constexpr char32_t kInvalid = 0xFFFFFFFF;
-
-// Decodes the code point starting at text[i] and advances i; kInvalid on malformed UTF-8.
-char32_t decode_one(const std::string& text, std::size_t& i) {
-  auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-  unsigned char lead = byte(i);
-  if (lead < 0x80) {
-    ++i;
-    return lead;
-  }
-  int n_continuation = 0;
-  char32_t cp = 0;
-  char32_t min_cp = 0;
-  if ((lead & 0xE0) == 0xC0) {
-    n_continuation = 1;
-    cp = lead & 0x1F;
-    min_cp = 0x80;
-  } else if ((lead & 0xF0) == 0xE0) {
-    n_continuation = 2;
-    cp = lead & 0x0F;
-    min_cp = 0x800;
-  } else if ((lead & 0xF8) == 0xF0) {
-    n_continuation = 3;
-    cp = lead & 0x07;
-    min_cp = 0x10000;
-  } else {
-    return kInvalid;
-  }
-  if (i + static_cast<std::size_t>(n_continuation) >= text.size()) return kInvalid;
-  for (int k = 1; k <= n_continuation; ++k) {
-    unsigned char c = byte(i + k);
-    if ((c & 0xC0) != 0x80) return kInvalid;
-    cp = (cp << 6) | (c & 0x3F);
-  }
-  if (cp < min_cp || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return kInvalid;
-  i += n_continuation + 1;
-  return cp;
-}
 
 void append_utf8(char32_t cp, std::string& out) {
   if (cp < 0x80) {
@@ -121,22 +83,14 @@ char32_t to_lower(char32_t cp) {
 
 }  // namespace
 
-bool is_valid_utf8(const std::string& text) {
-  std::size_t i = 0;
-  while (i < text.size()) {
-    if (decode_one(text, i) == kInvalid) return false;
-  }
-  return true;
-}
-
 std::vector<std::string> split_words(const std::string& text) {
   std::vector<std::string> words;
   std::string current;
   std::size_t i = 0;
   while (i < text.size()) {
     std::size_t start = i;
-    char32_t cp = decode_one(text, i);
-    if (cp == kInvalid) fail_utf8(start);
+    char32_t cp = decode_utf8(text, i);
+    if (cp == invalid_code_point) fail_utf8(start);
     if (is_separator_space(cp) || is_punctuation(cp)) {
       if (!current.empty()) words.push_back(std::move(current));
       current.clear();

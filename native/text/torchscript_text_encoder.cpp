@@ -3,7 +3,9 @@
 #include <fstream>
 #include <utility>
 
+#include "hitmm/core/atomic_file.h"
 #include "hitmm/core/errors.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/tensor_checks.h"
 
 namespace hitmm {
@@ -13,9 +15,7 @@ namespace {
 
 torch::jit::Module load_module(const std::string& path) {
   if (path.empty()) throw InvalidArgument("module_path: must not be empty");
-  if (!std::ifstream(path, std::ios::binary)) {
-    throw IoError("cannot open TorchScript text encoder '" + path + "' for reading");
-  }
+  check_file_to_read(path, file_limits::checkpoint);
   torch::jit::Module module;
   try {
     module = torch::jit::load(path, torch::kCPU);

@@ -7,6 +7,8 @@
 #include "hitmm/core/errors.h"
 #include "hitmm/text/caption_tokenizer.h"
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
+#include "hitmm/core/utf8.h"
 
 namespace hitmm {
 
@@ -185,7 +187,7 @@ void Vocabulary::save(const std::string& path) const {
 }
 
 Vocabulary Vocabulary::load(const std::string& path) {
-  return from_json(read_file(path), path);
+  return from_json(read_file(path, file_limits::vocabulary), path);
 }
 
 bool operator==(const Vocabulary& a, const Vocabulary& b) {

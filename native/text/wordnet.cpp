@@ -8,6 +8,7 @@
 
 #include "hitmm/core/errors.h"
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 
 namespace hitmm {
 
@@ -188,14 +189,14 @@ WordNet WordNet::load(const std::string& dir) {
     const std::string name = kFileNames[static_cast<std::size_t>(p)];
     Index& index = wn.index_[static_cast<std::size_t>(p)];
     index.path = prefix + "index." + name;
-    index.bytes = read_file(index.path);
+    index.bytes = read_file(index.path, file_limits::text_list);
     index.lines = check_index(index.path, index.bytes, kPosLetters[static_cast<std::size_t>(p)]);
     Data& data = wn.data_[static_cast<std::size_t>(p)];
     data.path = prefix + "data." + name;
-    data.bytes = read_file(data.path);
+    data.bytes = read_file(data.path, file_limits::text_list);
     check_data(data.path, data.bytes);
     const std::string exc = prefix + name + ".exc";
-    wn.exceptions_[static_cast<std::size_t>(p)] = parse_exceptions(exc, read_file(exc));
+    wn.exceptions_[static_cast<std::size_t>(p)] = parse_exceptions(exc, read_file(exc, file_limits::text_list));
   }
   return wn;
 }

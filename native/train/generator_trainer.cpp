@@ -1,5 +1,6 @@
 #include "hitmm/train/generator_trainer.h"
 
+#include <iostream>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -12,6 +13,7 @@
 #include "hitmm/model/masking.h"
 #include "hitmm/model/stage_files.h"
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/core/runtime.h"
 #include "hitmm/sample/model_dir.h"
@@ -75,7 +77,7 @@ std::string in_dir(const std::string& dir, const std::string& file) { return (fs
 template <typename Config>
 Config resolve(const std::string& config) {
   if (config == "paper" || config == "default") return Config::named(config);
-  return Config::from_json(read_file(config), config);
+  return Config::from_json(read_file(config, file_limits::config), config);
 }
 
 // Sentence vectors of a frozen text encoder, computed once per distinct caption.
@@ -132,7 +134,7 @@ Stage tmt_stage(const GeneratorTrainOptions& o, const TokenDataset& data, int64_
   if (o.init_from.empty()) {
     auto vocabulary = Vocabulary::build(data.all_captions());
     TextEncoderConfig text_config;
-    if (!o.text_config.empty()) text_config = TextEncoderConfig::from_json(read_file(o.text_config), o.text_config);
+    if (!o.text_config.empty()) text_config = TextEncoderConfig::from_json(read_file(o.text_config, file_limits::config), o.text_config);
     text_config.vocab_size = vocabulary.size();
     text = std::make_shared<BuiltinTextEncoder>(vocabulary, text_config, o.seed);
     auto fresh = resolve<TmtConfig>(o.config);
@@ -298,7 +300,7 @@ Json init_recipe(const GeneratorTrainOptions& o) {
   if (o.init_from.empty()) return nullptr;
   const std::string path = in_dir(o.init_from, "recipe.json");
   if (!fs::exists(path)) return nullptr;
-  Json recipe = Json::parse(read_file(path), nullptr, false);
+  Json recipe = Json::parse(read_file(path, file_limits::config), nullptr, false);
   if (!recipe.is_object() || !recipe.contains(stage_name(o.stage))) return nullptr;
   return recipe[stage_name(o.stage)];
 }
@@ -307,7 +309,7 @@ Json init_recipe(const GeneratorTrainOptions& o) {
 // and writes the manifest when every stage file exists.
 void update_manifest(const GeneratorTrainOptions& o, const Json& run, const LoadedTokenizer& tokenizer) {
   const std::string recipe_path = in_dir(o.model_dir, "recipe.json");
-  Json recipe = fs::exists(recipe_path) ? Json::parse(read_file(recipe_path)) : Json::object();
+  Json recipe = fs::exists(recipe_path) ? Json::parse(read_file(recipe_path, file_limits::config)) : Json::object();
   recipe[stage_name(o.stage)] = run;
   Json tokenizer_run = Json::parse(tokenizer.metadata_json, nullptr, false);
   if (!tokenizer_run.is_object()) tokenizer_run = Json::object();
@@ -400,6 +402,11 @@ GeneratorTrainResult train_generator_stage(const GeneratorTrainOptions& o) {
   const Json identity = run_identity(o);
   int64_t step = 0;
   double seconds_before = 0;  // the wall time of the runs this one resumes
+  if (o.resume) {
+    for (const auto& orphan : remove_orphaned_temp_files(o.model_dir)) {
+      std::cerr << "removed " << orphan << ", a temporary file of an interrupted run\n";
+    }
+  }
   if (o.resume && fs::exists(state_path)) {
     auto info = load_training_state(state_path, kind, *stage.modules, optimizer, generator);
     if (info.config_json != stage.config_json ||

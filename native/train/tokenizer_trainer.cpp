@@ -1,5 +1,6 @@
 #include "hitmm/train/tokenizer_trainer.h"
 
+#include <iostream>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -7,6 +8,7 @@
 
 #include "hitmm/data/batches.h"
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/core/runtime.h"
 #include "hitmm/tokenizer/quantizer.h"
@@ -25,7 +27,7 @@ constexpr const char* state_kind = "hitmm.train.tokenizer";
 
 TokenizerConfig resolve_config(const std::string& config) {
   if (config == "paper" || config == "default") return TokenizerConfig::named(config);
-  return TokenizerConfig::from_json(read_file(config), config);
+  return TokenizerConfig::from_json(read_file(config, file_limits::config), config);
 }
 
 // Everything that must agree between a run and its resume.
@@ -87,6 +89,11 @@ TokenizerTrainResult train_tokenizer(const TokenizerTrainOptions& options) {
   int64_t step = 0;
   double seconds_before = 0;  // the wall time of the runs this one resumes
   const nlohmann::json identity = run_identity(options);
+  if (options.resume) {
+    for (const auto& orphan : remove_orphaned_temp_files(options.out_dir)) {
+      std::cerr << "removed " << orphan << ", a temporary file of an interrupted run\n";
+    }
+  }
   if (options.resume && fs::exists(state_path)) {
     auto info = load_training_state(state_path, state_kind, *model, optimizer, generator);
     if (TokenizerConfig::from_json(info.config_json, state_path) != config) {

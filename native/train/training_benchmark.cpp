@@ -7,6 +7,7 @@
 #include <torch/torch.h>
 
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/core/runtime.h"
@@ -22,7 +23,7 @@ namespace {
 
 TokenizerConfig resolve(const std::string& config) {
   if (config == "paper" || config == "default") return TokenizerConfig::named(config);
-  return TokenizerConfig::from_json(read_file(config), config);
+  return TokenizerConfig::from_json(read_file(config, file_limits::config), config);
 }
 
 // Two warm-up steps, then `steps` timed ones.

@@ -64,6 +64,7 @@ struct Accumulator {
   std::map<std::string, double> contact_sums;
   std::set<std::string> words;
   double handshake_max = -1;
+  std::vector<std::string> nonfinite;  // clips whose positions hold NaN or infinity
 };
 
 at::Tensor read_positions(const std::string& root, int person, const std::string& id) {
@@ -164,6 +165,10 @@ DataStats compute_data_stats(const std::string& root, int threads) {
     Accumulator& A = acc[static_cast<size_t>(w)];
     const auto& [id, kind] = clips[i];
     at::Tensor joints = at::stack({read_positions(root, 0, id), read_positions(root, 1, id)});  // [2, T, 22, 3]
+    if (!at::isfinite(joints).all().item<bool>()) {
+      A.nonfinite.push_back(id);
+      return;
+    }
     const int64_t T = joints.size(1);
     const ClipPhysics phys = measure_clip_physics(joints);
     KindStats& K = A.kinds[kind];
@@ -228,6 +233,7 @@ DataStats compute_data_stats(const std::string& root, int threads) {
     total.pen_frames += A.pen_frames;
     total.words.insert(A.words.begin(), A.words.end());
     total.handshake_max = std::max(total.handshake_max, A.handshake_max);
+    out.nonfinite_clips.insert(out.nonfinite_clips.end(), A.nonfinite.begin(), A.nonfinite.end());
     for (const auto& [kind, K] : A.kinds) {
       KindStats& O = out.kinds[kind];
       O.clips += K.clips;
@@ -241,6 +247,7 @@ DataStats compute_data_stats(const std::string& root, int threads) {
   for (auto& [kind, K] : out.kinds) {
     if (K.contact_frames > 0) K.contact_mean_cm = contact_sums[kind] / K.contact_frames;
   }
+  std::sort(out.nonfinite_clips.begin(), out.nonfinite_clips.end());
   out.vocabulary = static_cast<int64_t>(total.words.size());
   out.slide_samples = total.slide_samples;
   out.slide_mean_cm = total.slide_samples ? total.slide_sum / total.slide_samples : 0.0;
@@ -265,6 +272,7 @@ std::vector<StatsCheck> check_data_stats(const DataStats& s, const StatsThreshol
   auto add = [&out](std::string name, double value, double limit) {
     out.push_back({std::move(name), value, limit, value <= limit});
   };
+  add("clips with NaN or infinite positions", static_cast<double>(s.nonfinite_clips.size()), 0);
   add("foot sliding in contact, mean (cm/frame)", s.slide_mean_cm, limits.slide_cm);
   add("foot sliding in contact, 95th percentile (cm/frame)", s.slide_p95_cm, limits.slide_cm);
   add("ground penetration, max (cm)", s.penetration_max_cm, limits.penetration_cm);
@@ -292,6 +300,11 @@ std::string format_data_stats(const DataStats& s, const std::vector<StatsCheck>&
     o << "  " << (k + 1 < s.length_seconds.size() ? "(" + std::to_string(k) + ", " + std::to_string(k + 1) + "] s"
                                                   : "> " + std::to_string(k) + " s")
       << "  " << s.length_seconds[k] << "\n";
+  }
+  if (!s.nonfinite_clips.empty()) {
+    o << "\nclips left out, their positions hold NaN or infinity (" << s.nonfinite_clips.size() << "):";
+    for (size_t k = 0; k < std::min<size_t>(10, s.nonfinite_clips.size()); ++k) o << " " << s.nonfinite_clips[k];
+    o << (s.nonfinite_clips.size() > 10 ? " ...\n" : "\n");
   }
   o << "\ncaptions " << s.captions << ", vocabulary " << s.vocabulary << " words\n";
   o << "foot sliding in contact: mean " << s.slide_mean_cm << " cm/frame, p95 " << s.slide_p95_cm << " cm/frame ("

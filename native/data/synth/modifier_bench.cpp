@@ -12,6 +12,7 @@
 
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/core/text_lines.h"
 #include "hitmm/motion/skeleton.h"
@@ -277,7 +278,7 @@ std::vector<ModifierClip> load_modifier_clips(const std::string& root, const std
   if (!fs::exists(kinds_path)) throw IoError(kinds_path.string() + ": missing (the bench needs each clip's kind)");
   std::map<std::string, std::string> kind_of;
   std::vector<std::string> order;
-  for (const auto& line : nonempty_lines(read_file(kinds_path.string()))) {
+  for (const auto& line : nonempty_lines(read_file(kinds_path.string(), file_limits::text_list))) {
     const size_t tab = line.find('\t');
     if (tab == std::string::npos) throw FormatError(kinds_path.string() + ": expected id<TAB>kind, got '" + line + "'");
     kind_of[line.substr(0, tab)] = line.substr(tab + 1);

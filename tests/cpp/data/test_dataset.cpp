@@ -2,11 +2,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <ATen/ATen.h>
 
 #include "hitmm/data/augment.h"
 #include "hitmm/data/batches.h"
+#include "hitmm/data/data_stats.h"
 #include "hitmm/data/interhuman_dataset.h"
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/core/errors.h"
@@ -87,6 +89,60 @@ TEST(Dataset, BadClipsNameTheClipOrAreSkipped) {
   auto data = InterHumanDataset::load(skip);
   EXPECT_EQ(data.size(), 2u);
   EXPECT_EQ(data.problems().size(), 4u);
+}
+
+void poison_with_nan(const fs::path& root, const std::string& id) {
+  const auto path = (root / "motions_processed/person1" / (id + ".npy")).string();
+  at::Tensor raw = read_npy(path).clone();
+  raw[3][7] = NAN;
+  write_npy(path, raw);
+}
+
+TEST(Dataset, ANanClipIsSkippedAndNamedWithItsReason) {
+  const auto root = make_dataset("ds_nan");
+  poison_with_nan(root, "2");
+  std::ostringstream warnings;
+  DatasetOptions skip{root, "train"};
+  skip.skip_bad = true;
+  skip.warnings = &warnings;
+  const auto data = InterHumanDataset::load(skip);
+  EXPECT_EQ(data.size(), 5u);
+  const std::string said = warnings.str();
+  EXPECT_NE(said.find("warning: " + root + ": skipped clip 2: "), std::string::npos) << said;
+  EXPECT_NE(said.find("person1/2.npy"), std::string::npos) << said;
+  EXPECT_NE(said.find("finite"), std::string::npos) << said;
+}
+
+TEST(Dataset, AFolderOfOnlyBadClipsNamesTheFirstReason) {
+  const auto root = make_dataset("ds_all_bad");
+  for (const char* id : {"6"}) poison_with_nan(root, id);
+  DatasetOptions skip{root, "val"};
+  skip.skip_bad = true;
+  try {
+    InterHumanDataset::load(skip);
+    FAIL() << "a split of only NaN clips was accepted";
+  } catch (const FormatError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("no usable clips"), std::string::npos) << m;
+    EXPECT_NE(m.find("clip 6"), std::string::npos) << m;
+    EXPECT_NE(m.find("person1/6.npy"), std::string::npos) << m;
+  }
+}
+
+TEST(DataStats, NanPositionsFailTheCheckNamingTheClip) {
+  const auto root = make_dataset("ds_stats_nan");
+  const auto clean = compute_data_stats(root, 1);
+  EXPECT_TRUE(clean.nonfinite_clips.empty());
+  poison_with_nan(root, "4");
+  const auto s = compute_data_stats(root, 1);
+  EXPECT_EQ(s.nonfinite_clips, std::vector<std::string>{"4"});
+  EXPECT_EQ(s.clips, clean.clips - 1);
+  EXPECT_TRUE(std::isfinite(s.slide_mean_cm) && std::isfinite(s.penetration_max_cm));
+  const auto checks = check_data_stats(s);
+  bool failed = false;
+  for (const auto& c : checks) failed = failed || (!c.pass && c.name.find("NaN") != std::string::npos);
+  EXPECT_TRUE(failed);
+  EXPECT_NE(format_data_stats(s, checks).find("infinity (1): 4"), std::string::npos);
 }
 
 TEST(Dataset, NormaliserComesFromTheTrainingSplit) {

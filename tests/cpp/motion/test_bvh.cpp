@@ -7,6 +7,7 @@
 #include <random>
 
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/motion/bvh.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/motion/skeleton.h"
@@ -513,7 +514,7 @@ TEST(BvhErrors, SmallFileParses) {
 TEST(BvhErrors, TruncatedMotion) {
   expect_bvh_error(replaced(kSmall, "1 2 3 4 5 6 7 8 9\n", ""),
                    {"bad.bvh:19:", "truncated", "Frames: 2", "only 1 motion rows"});
-  const std::string cmu = hitmm::read_file(cmu_path("20_07.bvh"));
+  const std::string cmu = hitmm::read_file(cmu_path("20_07.bvh"), hitmm::file_limits::checkpoint);
   const std::string cut = cmu.substr(0, cmu.find("\n", cmu.find("Frame Time")) + 1);
   expect_bvh_error(cut, {"bad.bvh:187:", "truncated", "Frames: 244", "only 0 motion rows"});
   expect_bvh_error(cmu.substr(0, cmu.find('\n', 2000) + 1),

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/motion/bvh.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/motion/npy.h"
@@ -182,7 +183,7 @@ const std::vector<std::string> kNpySnippets = {"'descr': '<f8', ",
 TEST(CorruptInputs, DamagedBvhFilesNeverCrash) {
   TempDir dir;
   const std::string original =
-      hitmm::read_file(std::string(HITMM_TEST_DATA_DIR) + "/cmu/20_07.bvh");
+      hitmm::read_file(std::string(HITMM_TEST_DATA_DIR) + "/cmu/20_07.bvh", hitmm::file_limits::checkpoint);
   Mutator mutator(20240607u, original.find("MOTION") + 64, kBvhSnippets);
   const std::string path = (dir.path / "damaged.bvh").string();
   int parsed = 0, rejected = 0;
@@ -213,7 +214,7 @@ TEST(CorruptInputs, DamagedNpyFilesNeverCrash) {
   TempDir dir;
   const std::string valid = (dir.path / "valid.npy").string();
   hitmm::write_npy(valid, at::arange(60, at::kFloat).reshape({3, 4, 5}));
-  const std::string original = hitmm::read_file(valid);
+  const std::string original = hitmm::read_file(valid, hitmm::file_limits::checkpoint);
   Mutator mutator(424242u, 128, kNpySnippets);
   const std::string path = (dir.path / "damaged.npy").string();
   int loaded = 0, rejected = 0;

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/motion/npy.h"
 #include "../test_errors.h"
@@ -100,7 +101,7 @@ TEST(NpyRoundTrip, HeaderIsVersion1AlignedTo64) {
   TempDir dir;
   const std::string path = dir.file("a.npy");
   hitmm::write_npy(path, at::ones({3, 262}, at::kDouble));
-  const std::string bytes = hitmm::read_file(path);
+  const std::string bytes = hitmm::read_file(path, hitmm::file_limits::checkpoint);
   ASSERT_GT(bytes.size(), 10u);
   EXPECT_EQ(bytes.substr(0, 8), std::string("\x93NUMPY\x01\x00", 8));
   const size_t header_length = static_cast<unsigned char>(bytes[8]) |
@@ -265,7 +266,7 @@ TEST(AtomicFile, ReplacesAnExistingFile) {
   const std::string path = dir.file("f.txt");
   hitmm::write_file_atomic(path, "a much longer first version of the content\n");
   hitmm::write_file_atomic(path, "second");
-  EXPECT_EQ(hitmm::read_file(path), "second");
+  EXPECT_EQ(hitmm::read_file(path, hitmm::file_limits::checkpoint), "second");
   EXPECT_EQ(dir.listing(), std::vector<std::string>{"f.txt"});
 }
 
@@ -293,16 +294,16 @@ TEST(AtomicFile, ContentIsCompleteAndBinarySafe) {
   const std::string path = dir.file("big.bin");
   hitmm::write_file_atomic(path, bytes);
   EXPECT_EQ(fs::file_size(path), bytes.size());
-  EXPECT_TRUE(hitmm::read_file(path) == bytes);
+  EXPECT_TRUE(hitmm::read_file(path, hitmm::file_limits::checkpoint) == bytes);
   hitmm::write_file_atomic(path, "");
-  EXPECT_EQ(hitmm::read_file(path), "");
+  EXPECT_EQ(hitmm::read_file(path, hitmm::file_limits::checkpoint), "");
 }
 
 TEST(AtomicFile, ReadErrorsNameThePath) {
   TempDir dir;
   const std::string missing = dir.file("nothing");
-  expect_error<hitmm::IoError>([&] { hitmm::read_file(missing); }, {missing, "No such file"});
-  expect_error<hitmm::IoError>([&] { hitmm::read_file(dir.path.string()); },
+  expect_error<hitmm::IoError>([&] { hitmm::read_file(missing, hitmm::file_limits::checkpoint); }, {missing, "No such file"});
+  expect_error<hitmm::IoError>([&] { hitmm::read_file(dir.path.string(), hitmm::file_limits::checkpoint); },
                                {dir.path.string(), "Is a directory"});
 }
 

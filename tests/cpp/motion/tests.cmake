@@ -8,6 +8,7 @@ add_executable(hitmm_motion_tests
   cpp/motion/test_bvh.cpp
   cpp/motion/test_npy.cpp
   cpp/motion/test_corrupt_inputs.cpp
+  cpp/motion/test_hostile_inputs.cpp
 )
 target_link_libraries(hitmm_motion_tests PRIVATE hitmm_data GTest::gtest_main)
 target_compile_definitions(hitmm_motion_tests PRIVATE HITMM_TEST_DATA_DIR="${HITMM_TEST_DATA_DIR}")

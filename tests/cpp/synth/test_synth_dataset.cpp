@@ -15,6 +15,7 @@
 #include "hitmm/data/interhuman_files.h"
 #include "hitmm/data/synth.h"
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 
 namespace hitmm {
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 
 std::vector<std::string> lines(const fs::path& p) {
   std::vector<std::string> out;
-  std::istringstream in(read_file(p.string()));
+  std::istringstream in(read_file(p.string(), hitmm::file_limits::checkpoint));
   for (std::string l; std::getline(in, l);) {
     if (!l.empty()) out.push_back(l);
   }
@@ -145,7 +146,7 @@ TEST(SynthDatasetDeterminism, SameSeedGivesIdenticalFilesOnAnyThreadCount) {
   for (const auto& e : fs::recursive_directory_iterator(one)) {
     if (!e.is_regular_file()) continue;
     const fs::path rel = fs::relative(e.path(), one);
-    EXPECT_EQ(read_file(e.path().string()), read_file((two / rel).string())) << rel;
+    EXPECT_EQ(read_file(e.path().string(), hitmm::file_limits::checkpoint), read_file((two / rel).string(), hitmm::file_limits::checkpoint)) << rel;
     ++files;
   }
   // 3 files per clip; train/val/test/test_phrasing.txt, ignore_list, kinds.tsv, contacts.tsv

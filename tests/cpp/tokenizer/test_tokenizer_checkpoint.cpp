@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/tokenizer/tokenizer_checkpoint.h"
 #include "tokenizer_test_support.h"
@@ -112,7 +113,7 @@ class CheckpointRefusal : public ::testing::Test {
     model_ = RvqVae(tiny_config());
     path_ = temp_path("refusal.tok");
     save_tokenizer(path_, model_, batch_.normalizer.to_json());
-    bytes_ = read_file(path_);
+    bytes_ = read_file(path_, hitmm::file_limits::checkpoint);
   }
   std::string refusal(const std::string& bytes) {
     const std::string bad = temp_path("bad.tok");

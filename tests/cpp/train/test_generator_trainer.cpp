@@ -9,6 +9,7 @@
 
 #include "hitmm/model/stage_files.h"
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/sample/model_dir.h"
 #include "hitmm/sample/pipeline.h"
@@ -76,7 +77,7 @@ TEST(GeneratorTrainer, EveryStageResumesExactlyAndTheFolderLoads) {
   expect_same_weights(*load_placement_estimator(in(whole, "placement.ckpt")),
                       *load_placement_estimator(in(split, "placement.ckpt")), "placement");
   ASSERT_TRUE(fs::exists(in(whole, "manifest.json")));
-  const auto recipe = nlohmann::json::parse(read_file(in(whole, "manifest.json")))["recipe"];
+  const auto recipe = nlohmann::json::parse(read_file(in(whole, "manifest.json"), hitmm::file_limits::checkpoint))["recipe"];
   for (const char* stage : {"tokenizer", "tmt", "trt", "length"}) ASSERT_TRUE(recipe.contains(stage)) << stage;
   EXPECT_EQ(recipe.at("tmt").at("steps_done"), 6);
   EXPECT_EQ(recipe.at("tokenizer").at("steps_done"), 7);
@@ -105,7 +106,7 @@ TEST(GeneratorTrainer, TheWallTimeAndItsBudgetSpanResumedRuns) {
   auto done = train_generator_stage(rest);
   EXPECT_TRUE(done.finished);
   EXPECT_GT(done.seconds, spent);
-  const auto recipe = nlohmann::json::parse(read_file((fs::path(dir) / "recipe.json").string()));
+  const auto recipe = nlohmann::json::parse(read_file((fs::path(dir) / "recipe.json").string(), hitmm::file_limits::checkpoint));
   EXPECT_DOUBLE_EQ(recipe.at("tmt").at("seconds").get<double>(), done.seconds);
 }
 
@@ -150,7 +151,7 @@ TEST(GeneratorTrainer, InitStartsFromAnotherFolderAndFreezeTextKeepsItsEncoder) 
   EXPECT_TRUE(close(*load_tmt(in(base, "tmt.ckpt")), *load_tmt(in(still, "tmt.ckpt"))));
   EXPECT_TRUE(close(*load_trt(in(base, "trt.ckpt")), *load_trt(in(still, "trt.ckpt"))));
   expect_same_weights(*text_of(base).network(), *text_of(still).network(), "frozen text encoder");
-  const auto recipe = nlohmann::json::parse(read_file(in(still, "recipe.json")));
+  const auto recipe = nlohmann::json::parse(read_file(in(still, "recipe.json"), hitmm::file_limits::checkpoint));
   EXPECT_EQ(recipe.at("tmt").at("run").at("init_from"), base);
   EXPECT_EQ(recipe.at("tmt").at("run").at("freeze_text"), true);
   EXPECT_EQ(recipe.at("tmt").at("init").at("steps_done"), 6);  // how the starting weights were trained

@@ -7,7 +7,9 @@ namespace hitmm {
 
 // Applies HITMM_NUM_THREADS (or the core count) once; every entry point (CLI, bindings) calls it.
 void init_runtime();
-// Sets libtorch's intra-op thread count; n must be >= 1 (InvalidArgument otherwise).
+constexpr int max_threads = 1024;  // the largest thread count set_num_threads and HITMM_NUM_THREADS take
+
+// Sets libtorch's intra-op thread count; n in [1, max_threads] (InvalidArgument otherwise).
 void set_num_threads(int n);
 int num_threads();
 

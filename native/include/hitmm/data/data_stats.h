@@ -52,6 +52,8 @@ struct DataStats {
   double handshake_max_cm = -1;  // -1 when the dataset has no handshake contacts
   std::map<std::string, KindContactSpec> contact_specs;  // derived from contacts.tsv
   std::vector<KindAccuracy> accuracy;                    // the ground truth graded against itself
+  std::vector<std::string> nonfinite_clips;  // ids (sorted) of clips whose positions hold NaN or
+                                             // infinity: left out of every figure, a failed check
 };
 
 // Reads every clip listed in kinds.tsv (else in train/val/test.txt) under `root`.

@@ -9,6 +9,7 @@
 // Clips are held in memory as joints and local rotations; features are made per sample (after
 // cropping, mirroring and swapping) by hitmm/data/augment.h.
 #pragma once
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct DatasetOptions {
   int64_t min_frames = 15;       // clips with fewer frames are refused (or skipped)
   bool skip_bad = false;         // skip and report bad clips instead of stopping at the first
   int64_t max_clips = -1;        // read at most this many clips of the split (-1: all)
+  std::ostream* warnings = nullptr;  // with skip_bad: "warning: <root>: skipped clip <id>: <why>" each
 };
 
 struct ClipData {
@@ -37,8 +39,10 @@ struct ClipData {
 
 class InterHumanDataset {
  public:
-  // Reads every clip of the split. A bad clip (missing file, too short, no captions, wrong shape)
-  // raises FormatError / IoError naming the clip, or with skip_bad is skipped and reported.
+  // Reads every clip of the split. A bad clip (missing file, too short, no captions, wrong shape,
+  // NaN or infinity) raises FormatError / IoError naming the clip, or with skip_bad is skipped,
+  // listed in problems() and named on options.warnings. A split left with no clip is a
+  // FormatError giving the first clip's reason.
   static InterHumanDataset load(const DatasetOptions& options);
 
   size_t size() const { return clips_.size(); }

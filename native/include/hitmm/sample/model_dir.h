@@ -4,10 +4,15 @@
 //                   "stages": {"tokenizer": "tokenizer.ckpt", "text": "text_encoder.pt",
 //                              "tmt": "tmt.ckpt", "trt": "trt.ckpt", "length": "length.ckpt",
 //                              "placement": "placement.ckpt"},
+//                   "checksums": {"tokenizer.ckpt": "<fnv1a64, 16 hex>", ... every stage file},
 //                   "text_encoder": "builtin" | "torchscript",
 //                   "recipe": {...how it was trained...}}
 // Each stage file checks its own kind and format version when loaded (tokenizer_checkpoint.h,
-// stage_files.h, builtin_text_encoder.h); the manifest is checked here.
+// stage_files.h, builtin_text_encoder.h); the manifest is checked here, and with it each stage
+// file against its checksum (FNV-1a 64 of the whole file, hitmm/core/checked_file.h), so a
+// flipped bit in any file, text_encoder.pt included, is refused naming the file. A manifest
+// without "checksums" (folders written before they were recorded) loads unchecked;
+// scripts/add_model_checksums.py adds them to such a folder.
 #pragma once
 #include <memory>
 #include <string>
@@ -46,7 +51,7 @@ std::string default_model_dir();
 // FormatError naming the file at fault. Every module is returned in eval mode.
 std::shared_ptr<const GeneratorModel> load_model_dir(const std::string& dir);
 
-// Writes manifest.json atomically (the stage files must already be in dir).
+// Writes manifest.json atomically with the checksum of every stage file (they must already be in dir).
 void write_manifest(const std::string& dir, const std::string& text_encoder_kind,
                     const std::string& recipe_json, double fps = 30.0);
 

@@ -44,6 +44,10 @@ struct GeneratorModel;  // a loaded model folder (sample/model_dir.h)
 
 constexpr int64_t edit_crossfade_frames = 8;
 constexpr int64_t max_variations = 64;
+constexpr uint64_t max_seed = 9223372036854775807ull;  // 2^63 - 1: a seed is kept as int64 in an Interaction
+
+// InvalidArgument "seed = N is outside the allowed range [0, 2^63-1]" when seed > max_seed.
+void check_seed(uint64_t seed);
 
 // (fraction done in [0, 1], stage: "text", "length", "tmt", "trt", "decode" (RVQ decoder and
 // placement), "joints" (features -> joints, rotations, contacts), "refine" (contact refinement,
@@ -54,7 +58,7 @@ struct GenerateOptions {
   std::string text;
   int64_t frames = 0;      // interaction frames; 0 = from seconds, or estimated from the text
   double seconds = 0.0;    // used when frames == 0; 0 = estimated
-  uint64_t seed = 0;
+  uint64_t seed = 0;       // [0, max_seed]
   int64_t variations = 1;  // [1, max_variations]
   bool wordnet = true;     // read unknown words through WordNet; false: word for word
   SamplingOptions sampling;
@@ -70,7 +74,7 @@ struct EditOptions {
   int64_t start = 0;       // first frame of the region
   int64_t end = 0;         // one past its last frame
   EditPersons persons = EditPersons::both;
-  uint64_t seed = 0;
+  uint64_t seed = 0;       // [0, max_seed]
   bool wordnet = true;     // as GenerateOptions::wordnet
   SamplingOptions sampling;
   bool refine = true;      // contact refinement inside the region, of the edited persons

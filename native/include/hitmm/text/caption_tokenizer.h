@@ -25,13 +25,12 @@
 #include <string>
 #include <vector>
 
+#include "hitmm/core/utf8.h"  // is_valid_utf8
+
 namespace hitmm {
 
 constexpr std::size_t kMaxCaptionBytes = 512;  // bytes of UTF-8 in one caption
 constexpr std::size_t kMaxCaptionWords = 64;   // words of one caption after tokenisation
-
-// Whether `text` is well-formed UTF-8.
-bool is_valid_utf8(const std::string& text);
 
 // The words of `text` by the rules above; InvalidArgument ("text: ... UTF-8 is required") on
 // invalid UTF-8. No length limits; may return no words.
