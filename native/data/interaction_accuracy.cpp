@@ -195,7 +195,8 @@ std::vector<KindAccuracy> summarize_accuracy(const std::vector<ClipAccuracy>& cl
 }
 
 std::vector<KindAccuracy> ground_truth_accuracy(const std::string& root,
-                                                const std::map<std::string, KindContactSpec>& specs, int threads) {
+                                                const std::map<std::string, KindContactSpec>& specs, int threads,
+                                                const std::vector<std::string>& left_out) {
   if (threads < 1 || threads > 64) {
     throw InvalidArgument("threads=" + std::to_string(threads) + " is not allowed: it must be in [1, 64]");
   }
@@ -208,6 +209,11 @@ std::vector<KindAccuracy> ground_truth_accuracy(const std::string& root,
       for (const auto& id : read_split(root, split)) ids.push_back(id);
     }
   }
+  ids.erase(std::remove_if(ids.begin(), ids.end(),
+                           [&](const std::string& id) {
+                             return std::find(left_out.begin(), left_out.end(), id) != left_out.end();
+                           }),
+            ids.end());
   std::vector<ClipAccuracy> graded(ids.size());
   parallel_for(ids.size(), threads, [&](int, size_t i) {
     const std::string kind = kinds.kind(ids[i]);

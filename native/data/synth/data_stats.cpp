@@ -263,7 +263,7 @@ DataStats compute_data_stats(const std::string& root, int threads) {
   out.penetration_mean_cm = total.pen_frames ? total.pen_sum / total.pen_frames : 0.0;
   out.handshake_max_cm = total.handshake_max;
   out.contact_specs = derive_contact_specs({root});
-  out.accuracy = ground_truth_accuracy(root, out.contact_specs, threads);
+  out.accuracy = ground_truth_accuracy(root, out.contact_specs, threads, out.nonfinite_clips);
   return out;
 }
 

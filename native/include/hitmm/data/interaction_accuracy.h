@@ -88,9 +88,10 @@ std::vector<KindAccuracy> summarize_accuracy(const std::vector<ClipAccuracy>& cl
 
 // The ground truth graded against itself, per kind, for a folder's clips (kinds.tsv, else the
 // split lists and "unknown"), with `specs` (e.g. derived from the same folder); `threads`
-// readers in [1, 64].
+// readers in [1, 64]; the clips in `left_out` (e.g. those holding NaN) are not read.
 std::vector<KindAccuracy> ground_truth_accuracy(const std::string& root,
-                                                const std::map<std::string, KindContactSpec>& specs, int threads = 2);
+                                                const std::map<std::string, KindContactSpec>& specs, int threads = 2,
+                                                const std::vector<std::string>& left_out = {});
 // A Markdown table of one set of rows (the data stats view).
 std::string format_accuracy(const std::vector<KindAccuracy>& rows);
 

@@ -30,7 +30,8 @@ struct Interaction {
   std::vector<InteractionSegment> segments;  // a sequence's prompts in order; empty otherwise
 
   int64_t n_frames() const;
-  // Checks shapes, dtypes, finiteness and fps; InvalidArgument naming the field otherwise.
+  // Checks shapes, dtypes, finiteness, fps, non-zero rotations and UTF-8 texts; InvalidArgument
+  // naming the field otherwise.
   void validate() const;
   // The rest pose of one person with its median bone lengths [22, 3].
   at::Tensor offsets(int person) const;
