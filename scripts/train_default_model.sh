@@ -40,7 +40,7 @@ if [ ! -f "$run/tokenizer.ckpt" ]; then
   # One process: the same recipe on two ranks ended at 32.7 mm against 26.0 (weights 0.01 each; tokenizer_loss_weights.md).
   "$hitmm" train tokenizer --config default "${sets[@]}" --eval-data "$data/cmu" --out "$run/tokenizer_run" \
     --steps 4600 --batch 128 --lr 1e-3 --warmup 300 --eval-every 1000 --eval-clips 100 \
-    --max-minutes "${HITMM_MIN_TOKENIZER:-100}" --resume
+    --max-minutes "${HITMM_MIN_TOKENIZER:-240}" --resume
   cp "$run/tokenizer_run/tokenizer.ckpt" "$run/tokenizer.ckpt"
   cp "$run/tokenizer_run/tokenizer_eval.json" "$run/tokenizer_eval.json"
 fi
