@@ -37,14 +37,10 @@ Plan plan_clips(const Setup& s, int64_t limit) {
   const size_t n = s.usable.size();
   for (size_t k = 0; k < n && static_cast<int64_t>(p.rows.size()) < limit; ++k) {
     if (s.clips.frames[s.usable[k]] < min_clip_frames) continue;
-    for (size_t step = 1; step < n; ++step) {
-      const size_t d = (k + step) % n;
-      if (s.kinds[d] != s.kinds[k]) {
-        p.rows.push_back(k);
-        p.donors.push_back(d);
-        break;
-      }
-    }
+    const size_t d = next_of_another_kind(s, k);
+    if (d == k) continue;
+    p.rows.push_back(k);
+    p.donors.push_back(d);
   }
   return p;
 }
@@ -187,6 +183,14 @@ EditAccuracyRow reactions(const Setup& s, const EvaluationOptions& o, const Plan
 }
 
 }  // namespace
+
+size_t next_of_another_kind(const Setup& s, size_t k) {
+  const size_t n = s.usable.size();
+  for (size_t step = 1; step < n; ++step) {
+    if (s.kinds[(k + step) % n] != s.kinds[k]) return (k + step) % n;
+  }
+  return k;
+}
 
 std::vector<EditAccuracyRow> grade_edit_accuracy(const Setup& s, const EvaluationOptions& o, std::mt19937_64& rng,
                                                  const Say& say) {

@@ -89,6 +89,9 @@ RepetitionSeries run_repetitions(const Setup& s, const FixedMotions& fixed, cons
 // Appends the repetitions' MModality to `model` (nothing when mm_texts is 0).
 void measure_mmodality(const Setup& s, const EvaluationOptions& o, Series& model, std::mt19937_64& rng,
                        const Say& say);
+// The usable clip after usable clip k (cyclically) whose kind differs from k's; k when every clip
+// is of k's kind. The edit-accuracy and sequences tables take its caption as the new text.
+size_t next_of_another_kind(const Setup& s, size_t k);
 // Jerk of the windows straddling [start, end)'s inner borders / jerk of the windows inside it;
 // joints [2, T, 22, 3]. 1 when there is no inner border.
 double seam_ratio(const at::Tensor& joints, int64_t start, int64_t end);

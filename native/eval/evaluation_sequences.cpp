@@ -30,10 +30,7 @@ std::vector<SequenceRow> grade_sequences(const Setup& s, const EvaluationOptions
   int64_t contact_clips = 0, contact = 0, single_contact = 0;
   double seams = 0, gt_seams = 0;
   for (size_t k = 0; k < n && static_cast<int64_t>(rows.size()) < o.sequence_clips; ++k) {
-    size_t d = k;
-    for (size_t step = 1; step < n && d == k; ++step) {
-      if (s.kinds[(k + step) % n] != s.kinds[k]) d = (k + step) % n;
-    }
+    const size_t d = next_of_another_kind(s, k);
     if (d == k) break;  // one kind only
     const size_t i = s.usable[k], j = s.usable[d];
     const int64_t first = std::min(s.clips.frames[j], max_first_frames), second = s.clips.frames[i];
