@@ -138,6 +138,7 @@ add_executable(hitmm
   cli/bench_refine.cpp
   cli/bench_summary.cpp
   cli/generate_command.cpp
+  cli/info_command.cpp
   cli/eval_command.cpp
   cli/export_command.cpp
   cli/blender_process.cpp

@@ -16,7 +16,7 @@ bl_info = {
 
 if "bpy" in locals():
     import importlib
-    for _name in ("abi", "native", "jobs", "reporting", "registration", "rig_data", "keyframes",
+    for _name in ("abi", "interaction_file", "cli_model", "native", "jobs", "reporting", "registration", "rig_data", "keyframes",
                   "characters", "scene_takes", "preferences", "properties", "operators", "export",
                   "skeleton_characters", "export_operator", "ui"):
         if _name in locals():

@@ -1,11 +1,13 @@
 """Finds the hitmm package (bundled inside the add-on folder, else on sys.path) and the model.
-Nothing here raises at import: problems become `problem`, a message the panel shows."""
+Where the package cannot be imported (another Python, no libtorch), the model runs out of
+process through the hitmm executable (cli_model), with the same calls. Nothing here raises at
+import: problems become `problem`, a message the panel shows."""
 import importlib
 import os
 import sys
 import threading
 
-from . import abi
+from . import abi, cli_model
 
 ADDON_DIR = os.path.dirname(os.path.abspath(__file__))
 BUNDLED_PACKAGE = os.path.join(ADDON_DIR, "hitmm")
@@ -14,6 +16,30 @@ BUNDLED_MODEL = os.path.join(ADDON_DIR, "model")
 hitmm = None
 problem = None
 source = ""
+
+BACKEND_ENV = "HITMM_ADDON_BACKEND"  # "module" or "executable" forces one (tests), else automatic
+BACKENDS = ("auto", "module", "executable")
+_settings = {"backend": "auto", "executable": ""}
+
+
+def configure(backend="auto", executable=""):
+    """The add-on preferences' choice: "auto" (the module, else the executable), "module" or
+    "executable", and the executable's path ("": $HITMM_CLI, bin/hitmm in the add-on, PATH)."""
+    global hitmm, problem
+    if backend not in BACKENDS:
+        raise ValueError(f"backend {backend!r}: allowed are {', '.join(BACKENDS)}")
+    if (backend, executable) != (_settings["backend"], _settings["executable"]):
+        _settings.update(backend=backend, executable=executable)
+        hitmm, problem = None, None
+        forget_models()
+
+
+def backend():
+    return os.environ.get(BACKEND_ENV) or _settings["backend"]
+
+
+def out_of_process():
+    return isinstance(hitmm, cli_model.Backend)
 
 
 def _import_bundled():
@@ -28,10 +54,8 @@ def _import_bundled():
         sys.path.remove(ADDON_DIR)
 
 
-def load():
+def _load_module():
     global hitmm, problem, source
-    if hitmm is not None:
-        return hitmm
     try:
         if os.path.isdir(BUNDLED_PACKAGE):
             problem = abi.mismatch_message(BUNDLED_PACKAGE, sys.version_info, sys.executable)
@@ -47,6 +71,37 @@ def load():
         problem = (f"hitmm could not be imported ({e}). Install the add-on zip that carries the native "
                    "module, or put the built python directory on PYTHONPATH.")
     return hitmm
+
+
+def _load_executable(why_not_module):
+    global hitmm, problem, source
+    executable = cli_model.find_executable(_settings["executable"])
+    if executable is None:
+        problem = ((why_not_module + " ") if why_not_module else "") + (
+            "No hitmm executable was found either: set its path in the add-on preferences "
+            f"(or ${cli_model.EXECUTABLE_ENV}, or put hitmm on PATH).")
+        return None
+    try:
+        hitmm, source, problem = cli_model.Backend(executable), f"{executable} (out of process)", None
+    except cli_model.ExecutableError as e:
+        hitmm, problem = None, str(e)
+    return hitmm
+
+
+def load():
+    """The hitmm package, or the out-of-process stand-in for it; None (and `problem`) when neither."""
+    global problem
+    if hitmm is not None:
+        return hitmm
+    mode = backend()
+    if mode not in BACKENDS:
+        problem = f"${BACKEND_ENV} = {mode!r}: allowed are {', '.join(BACKENDS)}"
+        return None
+    if mode != "executable" and _load_module() is not None:
+        return hitmm
+    if mode == "module":
+        return None
+    return _load_executable(problem if mode == "auto" else "")
 
 
 def default_model_dir():

@@ -30,5 +30,6 @@ void add_generate_command(CLI::App& app);
 void add_edit_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_export_command(CLI::App& app);
+void add_info_command(CLI::App& app);
 
 }  // namespace hitmm::cli

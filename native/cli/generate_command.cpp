@@ -94,6 +94,21 @@ CLI::Validator seed_range() {
       "SEED in [0, 2^63-1]");
 }
 
+// --progress: "progress <fraction> <stage>" lines on stderr, one per step, for a program running
+// this command (the Blender add-on out of process); it cancels by ending the process.
+ProgressCallback progress_lines(bool wanted) {
+  if (!wanted) return {};
+  return [](double fraction, const std::string& stage) {
+    std::fprintf(stderr, "progress %.4f %s\n", fraction, stage.c_str());
+    std::fflush(stderr);
+    return true;
+  };
+}
+
+void add_progress_flag(CLI::App& cmd, bool& wanted) {
+  cmd.add_flag("--progress", wanted, "print \"progress <fraction> <stage>\" lines on stderr while it runs");
+}
+
 }  // namespace
 
 void add_sampling_options(CLI::App& cmd, SamplingOptions& s) {
@@ -173,7 +188,9 @@ void add_generate_command(CLI::App& app) {
   add_sampling_options(*cmd, o->sampling);
   auto no_refine = std::make_shared<bool>(false);
   cmd->add_flag("--no-refine", *no_refine, "leave out the contact refinement (hands closed by IK, feet locked)");
-  cmd->callback([o, seq, model, out, no_refine] {
+  auto progress = std::make_shared<bool>(false);
+  add_progress_flag(*cmd, *progress);
+  cmd->callback([o, seq, model, out, no_refine, progress] {
     run_guarded("generate", [&] {
       check_out(*out);
       o->refine = !*no_refine;
@@ -185,7 +202,7 @@ void add_generate_command(CLI::App& app) {
         const auto t0 = std::chrono::steady_clock::now();
         auto pipeline = Pipeline::load(*model);
         options.validate(pipeline);
-        report_sequence(generate_sequence(pipeline, options), *out, seconds_since(t0));
+        report_sequence(generate_sequence(pipeline, options, progress_lines(*progress)), *out, seconds_since(t0));
         return;
       }
       if (o->text.empty()) throw InvalidArgument("--text is required (or --timeline FILE)");
@@ -193,7 +210,7 @@ void add_generate_command(CLI::App& app) {
       if (!seq->seconds.empty()) o->seconds = seq->seconds[0];
       const auto t0 = std::chrono::steady_clock::now();
       auto pipeline = Pipeline::load(*model);
-      report(pipeline.generate(*o), *out, seconds_since(t0));
+      report(pipeline.generate(*o, progress_lines(*progress)), *out, seconds_since(t0));
     });
   });
 }
@@ -217,7 +234,9 @@ void add_edit_command(CLI::App& app) {
   add_sampling_options(*cmd, o->sampling);
   auto no_refine = std::make_shared<bool>(false);
   cmd->add_flag("--no-refine", *no_refine, "leave out the contact refinement inside the region");
-  cmd->callback([o, model, in, out, persons, no_refine] {
+  auto progress = std::make_shared<bool>(false);
+  add_progress_flag(*cmd, *progress);
+  cmd->callback([o, model, in, out, persons, no_refine, progress] {
     run_guarded("edit", [&] {
       check_out(*out);
       o->refine = !*no_refine;
@@ -225,7 +244,7 @@ void add_edit_command(CLI::App& app) {
       const auto t0 = std::chrono::steady_clock::now();
       auto source = load_interaction_json(*in);
       auto pipeline = Pipeline::load(*model);
-      report(pipeline.edit(source, *o), *out, seconds_since(t0));
+      report(pipeline.edit(source, *o, progress_lines(*progress)), *out, seconds_since(t0));
     });
   });
 }

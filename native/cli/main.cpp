@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   });
   hitmm::cli::add_generate_command(app);
   hitmm::cli::add_edit_command(app);
+  hitmm::cli::add_info_command(app);
   hitmm::cli::add_convert_command(app);
   hitmm::cli::add_synth_command(app);
   hitmm::cli::add_data_command(app);

@@ -193,12 +193,16 @@ GenerateResult generate_sequence(const Pipeline& pipeline, const SequenceOptions
     }
     while (left > 0) {
       const int64_t step = std::min(left, per_window);
-      Interaction window = held_on(frames_of(made, made.n_frames() - context, made.n_frames()), step);
+      // What is made so far may be shorter than the context (a first segment under a second):
+      // the window keeps what there is, in whole tokens.
+      const int64_t ds = pipeline.frames_per_token();
+      const int64_t kept = std::min(context, made.n_frames() / ds * ds);
+      Interaction window = held_on(frames_of(made, made.n_frames() - kept, made.n_frames()), step);
       auto edit_with = [&](const std::string& text, EditPersons persons) {
         EditOptions eo;
         eo.text = text;
-        eo.start = context;
-        eo.end = context + step;
+        eo.start = kept;
+        eo.end = kept + step;
         eo.persons = persons;
         eo.seed = seed;
         eo.wordnet = o.wordnet;
@@ -216,7 +220,7 @@ GenerateResult generate_sequence(const Pipeline& pipeline, const SequenceOptions
       // The other person goes on as before: the stretch first continues the previous text for both.
       if (s.persons != EditPersons::both) edit_with(o.segments[i - 1].text, EditPersons::both);
       edit_with(s.text, s.persons);
-      append(made, window, context);
+      append(made, window, kept);
       left -= step;
     }
     made.segments.push_back({s.text, begin, made.n_frames(), persons_name(s.persons)});

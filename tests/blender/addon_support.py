@@ -77,7 +77,8 @@ class StandInModel:
     With steps=N it runs like the real model on the add-on's worker thread, one step at a time:
     before each of its N progress reports it waits for the test to release `gate` (a semaphore),
     so a test decides exactly how far a run gets; `step` says how far it got. A progress
-    callback answering False (cancelled) makes it raise hitmm.Cancelled, as the real model does."""
+    callback answering False (cancelled) makes it raise the Cancelled of the hitmm the add-on
+    runs (the package, or the out-of-process stand-in for it), as the real model does."""
     fps, min_frames, max_frames = 30.0, 15, 300
 
     def __init__(self, generate=None, edit=None, error=None, steps=0, timeout=60.0):
@@ -92,8 +93,7 @@ class StandInModel:
                 raise RuntimeError(f"stand-in model: step {i} was never released")
             self.step = i
             if progress is not None and not progress(i / self.steps, f"stand-in step {i}"):
-                import hitmm
-                raise hitmm.Cancelled("cancelled")
+                raise addon_hitmm().Cancelled("cancelled")
         if self.error:
             raise self.error
 
@@ -155,6 +155,11 @@ def evaluated_heads(obj, bones, frames):
 
 def native_model():
     return sys.modules[ADDON + ".native"].get_model()
+
+
+def addon_hitmm():
+    """The hitmm the add-on runs: the package, or its out-of-process stand-in."""
+    return sys.modules[ADDON + ".native"].load()
 
 
 def _idprops(holder):

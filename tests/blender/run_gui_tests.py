@@ -157,6 +157,24 @@ def gui_generate_runs_off_the_main_thread_reports_progress_and_is_one_undo_step(
     check(True, "redo puts the take back")
 
 
+def gui_the_real_model_generates_in_the_window():
+    """The bundled model (in Blender's Python, or the hitmm executable out of process when the
+    tests run with HITMM_ADDON_BACKEND=executable) through the modal operator."""
+    scene = sup.clean_scene()
+    assert bpy.ops.hitmm.create_characters(kind='SMPL') == {'FINISHED'}
+    sup.use_model(None)
+    s = scene.hitmm
+    s.prompt, s.automatic_length, s.seconds, s.iterations, s.seed = "two people shake hands", False, 2.0, 4, 1
+    native = sys.modules[sup.ADDON + ".native"]
+    check(native.load() is not None, f"hitmm is available ({native.problem})")
+    check(click(bpy.ops.hitmm.generate) == {'RUNNING_MODAL'}, "Generate returns at once (RUNNING_MODAL)")
+    yield from wait_until(lambda: not hitmm_state().running, "the real model's run to finish", timeout=90)
+    check(s.status.startswith("Generated 1 take of 'two people shake hands'"), f"status: {s.status}")
+    check(len(s.takes) == 1 and s.takes[0].n_frames == 60, "one take of 2 s at 30 fps")
+    check(s.person1.animation_data.action.name == s.takes[0].action1, "person 1 plays the take")
+    print(f"     (ran {'out of process: ' if native.out_of_process() else 'in Blender: '}{native.source})")
+
+
 def gui_cancel_button_stops_a_run_part_way_and_changes_nothing():
     model = ready_scene()
     before = sup.start_undo_history()

@@ -118,8 +118,9 @@ def test_addon_reports_a_bad_interaction_file_and_changes_nothing():
     assert sup.counts() == before
 
 
-def test_addon_with_a_native_module_for_another_python_loads_and_says_what_to_rebuild():
-    """A copy of the add-on carrying a hitmm package whose .so is tagged for Python 3.9."""
+def _enable_copy_with_module_for_python_39(backend):
+    """A copy of the add-on carrying a hitmm package whose .so is tagged for Python 3.9, enabled
+    with $HITMM_ADDON_BACKEND = backend; -> (its native module, root to remove from sys.path)."""
     root = tempfile.mkdtemp()
     copy = os.path.join(root, "hitmm_addon_abi_check")
     shutil.copytree(os.path.join(sup.ADDON_PARENT, sup.ADDON), copy,
@@ -129,14 +130,52 @@ def test_addon_with_a_native_module_for_another_python_loads_and_says_what_to_re
     open(os.path.join(copy, "hitmm", "_hitmm.cpython-39-x86_64-linux-gnu.so"), "wb").close()
     addon_utils.disable(sup.ADDON, default_set=True)
     sys.path.insert(0, root)
+    os.environ["HITMM_ADDON_BACKEND"] = backend
+    assert addon_utils.enable("hitmm_addon_abi_check", default_set=True, handle_error=None) is not None
+    return sys.modules["hitmm_addon_abi_check.native"], root
+
+
+def _restore(root, backend):
+    addon_utils.disable("hitmm_addon_abi_check", default_set=True)
+    sys.path.remove(root)
+    if backend is None:
+        os.environ.pop("HITMM_ADDON_BACKEND", None)
+    else:
+        os.environ["HITMM_ADDON_BACKEND"] = backend
+    for name in [m for m in sys.modules if m.startswith("hitmm_addon_abi_check")]:
+        del sys.modules[name]
+    sup.enable_addon()
+
+
+def test_addon_with_a_native_module_for_another_python_says_what_to_rebuild_when_told_to_use_it():
+    before = os.environ.get("HITMM_ADDON_BACKEND")
+    native, root = _enable_copy_with_module_for_python_39("module")
     try:
-        mod = addon_utils.enable("hitmm_addon_abi_check", default_set=True, handle_error=None)
-        assert mod is not None
-        problem = sys.modules["hitmm_addon_abi_check.native"].problem
+        problem = native.problem
         assert "built for Python 3.9" in problem and "3.11" in problem and "Rebuild" in problem, problem
         assert not bpy.ops.hitmm.generate.poll()
-        addon_utils.disable("hitmm_addon_abi_check", default_set=True)
     finally:
-        sys.path.remove(root)
-        sup.enable_addon()
+        _restore(root, before)
     assert bpy.ops.hitmm.generate.poll()
+
+
+def test_addon_with_a_native_module_for_another_python_runs_the_model_out_of_process():
+    """Automatic: the module does not fit this Python, so the hitmm executable runs the model."""
+    before = os.environ.get("HITMM_ADDON_BACKEND")
+    native, root = _enable_copy_with_module_for_python_39("auto")
+    try:
+        assert native.load() is not None, native.problem
+        assert native.out_of_process() and "out of process" in native.source, native.source
+        assert bpy.ops.hitmm.generate.poll()
+    finally:
+        _restore(root, before)
+    assert bpy.ops.hitmm.generate.poll()
+
+
+def test_addon_runs_the_model_as_the_environment_asks():
+    """ctest runs these tests twice: the native module in Blender's Python, and (with
+    HITMM_ADDON_BACKEND=executable) the hitmm executable out of process."""
+    native = sys.modules[sup.ADDON + ".native"]
+    assert native.load() is not None, native.problem
+    forced = os.environ.get("HITMM_ADDON_BACKEND")
+    assert native.out_of_process() == (forced == "executable"), (forced, native.source)

@@ -29,7 +29,7 @@ def test_addon_zip_installs_and_imports_its_own_hitmm_package():
     make_zip.build_zip(python_dir, "", out)
     addons = os.path.join(root, "scripts", "addons")
     zipfile.ZipFile(out).extractall(addons)
-    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "HITMM_ADDON_BACKEND")}
     env["BLENDER_USER_SCRIPTS"] = os.path.join(root, "scripts")
     run = subprocess.run([bpy.app.binary_path, "-b", "--factory-startup", "--python-exit-code", "1",
                           "--python-expr", CHECK], env=env, capture_output=True, text=True, timeout=120)

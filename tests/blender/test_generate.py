@@ -70,7 +70,7 @@ def test_generate_edit_of_a_range_keeps_keys_outside_it():
 
 
 def test_generate_cancel_through_the_progress_callback():
-    import hitmm
+    hitmm = sup.addon_hitmm()
     real_model_scene()
     calls = []
 

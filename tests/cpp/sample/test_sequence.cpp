@@ -60,6 +60,17 @@ TEST(Sequence, SegmentsFollowOneAnotherOnOneTimeline) {
   EXPECT_TRUE(generate_sequence(tiny(), three()).interactions[0].joints.equal(x.joints));
 }
 
+TEST(Sequence, AFirstSegmentShorterThanTheContextIsContinued) {
+  // Half a second first (fewer frames than the one-second context), then two seconds.
+  const auto r = generate_sequence(tiny(), three(0.5, 2.0, 1.0));
+  const Interaction& x = r.interactions[0];
+  EXPECT_EQ(x.n_frames(), 15 + 60 + 30);
+  ASSERT_EQ(x.segments.size(), 3u);
+  EXPECT_EQ(x.segments[1].first, 15);
+  EXPECT_EQ(x.segments[2].end, 105);
+  EXPECT_TRUE(torch::isfinite(x.joints).all().item<bool>());
+}
+
 TEST(Sequence, LongerThanOneGenerationIsMadeWindowByWindow) {
   SequenceOptions o = three(0, 0, 0);
   const double longest = tiny().max_frames() / tiny().fps();
