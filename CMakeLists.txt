@@ -3,12 +3,23 @@ project(hitmm VERSION 0.1.0 LANGUAGES CXX)
 
 option(HITMM_BUILD_TESTS "Build the C++ tests and register the Python and Blender tests" ON)
 option(HITMM_BUILD_PYTHON "Build the _hitmm Python module" ON)
+option(HITMM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer; with clang also the libFuzzer targets (fuzz/)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
+endif()
+
+if(HITMM_SANITIZE)
+  # scripts/sanitize.sh: a separate build tree for the sanitizer runs of the C++ tests and fuzzers.
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
 endif()
 
 # Every dependency comes from Debian's packages; nothing is downloaded at configure time.
@@ -27,4 +38,7 @@ endif()
 if(HITMM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(HITMM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  add_subdirectory(fuzz)
 endif()

@@ -74,11 +74,11 @@ void bind_interaction(py::module_& m) {
           "a sequence's prompts in order: [{text, first, end, persons}], frames [first, end); [] otherwise")
       .def("offsets", [](const Interaction& i, int p) { return tensor_to_numpy(i.offsets(p)); },
            py::arg("person"), "Rest offsets [22, 3] of person 0 or 1 (median bone lengths).")
-      .def("save_json", [](const Interaction& i, const std::string& path) {
-             save_interaction_json(i, path);
+      .def("save_json", [](const Interaction& i, const FsPath& path) {
+             save_interaction_json(i, path.value);
            }, py::arg("path"), release(), "Writes the JSON schema of the README (atomically).")
-      .def("save_bvh", [](const Interaction& i, int person, const std::string& path) {
-             save_interaction_bvh(i, person, path);
+      .def("save_bvh", [](const Interaction& i, int person, const FsPath& path) {
+             save_interaction_bvh(i, person, path.value);
            }, py::arg("person"), py::arg("path"), release(),
            "Writes one person (0 or 1) as a 22-joint BVH in the shared world frame.")
       .def("__repr__", [](const Interaction& i) {
@@ -86,7 +86,7 @@ void bind_interaction(py::module_& m) {
                std::to_string(i.fps) + " fps: '" + i.text + "'>";
       });
 
-  m.def("load_json", &load_interaction_json, py::arg("path"), release(),
+  m.def("load_json", [](const FsPath& path) { return load_interaction_json(path.value); }, py::arg("path"), release(),
         "Reads an Interaction saved as JSON.");
   m.def("interaction_to_json", &interaction_to_json, py::arg("interaction"), release(),
         "The Interaction as JSON text (the schema of save_json, the same text it writes).");
@@ -94,7 +94,7 @@ void bind_interaction(py::module_& m) {
         py::arg("source_name") = "JSON text", release(),
         "Reads an Interaction from JSON text (the schema of save_json); source_name names the "
         "text in error messages.");
-  m.def("convert_pair", [](const std::string& bvh1, const std::string& bvh2, double fps,
+  m.def("convert_pair", [](const FsPath& bvh1, const FsPath& bvh2, double fps,
                            double metres_per_unit, bool skip_first_frame, const py::object& text) {
           CmuPairOptions o;
           o.fps = fps;
@@ -102,15 +102,19 @@ void bind_interaction(py::module_& m) {
           o.skip_first_frame = skip_first_frame;
           o.text = text_arg(text, "text");
           py::gil_scoped_release unlocked;
-          return import_cmu_pair(bvh1, bvh2, o);
+          return import_cmu_pair(bvh1.value, bvh2.value, o);
         },
         py::arg("bvh1"), py::arg("bvh2"), py::arg("fps") = 30.0,
         py::arg("metres_per_unit") = 0.056444, py::arg("skip_first_frame") = true,
         py::arg("text") = "",
         "Two BVH files of people recorded together (CMU skeleton) -> an Interaction.");
-  m.def("read_interhuman_clip", &read_interhuman_clip, py::arg("root"), py::arg("id"), release(),
+  m.def("read_interhuman_clip", [](const FsPath& root, const std::string& id) { return read_interhuman_clip(root.value, id); },
+        py::arg("root"), py::arg("id"), release(),
         "Reads one clip of an InterHuman-format folder.");
-  m.def("write_interhuman_clip", &write_interhuman_clip, py::arg("root"), py::arg("id"),
+  m.def("write_interhuman_clip",
+        [](const FsPath& root, const std::string& id, const Interaction& interaction,
+           const std::vector<std::string>& captions) { write_interhuman_clip(root.value, id, interaction, captions); },
+        py::arg("root"), py::arg("id"),
         py::arg("interaction"), py::arg("captions"), release(),
         "Writes one clip in the InterHuman layout.");
 }
@@ -133,7 +137,8 @@ void bind_bvh(py::module_& m) {
       .def("global_positions",
            [](const BvhData& b) { return tensor_to_numpy(b.global_positions()); },
            "Joint positions [n_frames, n_joints, 3] in file units.");
-  m.def("read_bvh", &read_bvh, py::arg("path"), release(), "Parses a BVH file.");
+  m.def("read_bvh", [](const FsPath& path) { return read_bvh(path.value); }, py::arg("path"), release(),
+        "Parses a BVH file.");
   m.attr("joint_names") = std::vector<std::string>(joint_names.begin(), joint_names.end());
   m.attr("joint_parents") = std::vector<int>(joint_parents.begin(), joint_parents.end());
 }

@@ -60,11 +60,12 @@ py::tuple result_tuple(GenerateResult&& r) {
 
 void bind_pipeline(py::module_& m) {
   py::class_<Pipeline>(m, "Pipeline", "A loaded model (use hitmm.load).")
-      .def(py::init([](const std::string& dir) {
+      .def(py::init([](const py::object& dir) {
+             const std::string path = dir.is_none() ? std::string() : path_arg(dir);
              py::gil_scoped_release unlocked;
-             return Pipeline::load(dir);
+             return Pipeline::load(path);
            }),
-           py::arg("model_dir") = "")
+           py::arg("model_dir") = py::none())
       .def(
           "generate",
           [](const Pipeline& p, const py::object& text, const py::object& frames, double seconds,

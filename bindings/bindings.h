@@ -23,7 +23,27 @@ uint64_t seed_arg(const py::handle& value);
 // A Python str as UTF-8; ValueError naming the argument for a lone surrogate or another type.
 std::string text_arg(const py::handle& value, const char* name);
 
+// A path argument as the bytes the file system gets (see FsPath); ValueError for another type.
+std::string path_arg(const py::handle& value);
+// A file system path argument: a str (any, lone surrogates included: os.fsencode's bytes, as Python
+// itself opens it), bytes or os.PathLike.
+struct FsPath {
+  std::string value;
+};
+
 void bind_motion(py::module_& m);
 void bind_pipeline(py::module_& m);
 
 }  // namespace hitmm::py_bind
+
+namespace pybind11::detail {
+
+// Loads FsPath through PyUnicode_FSConverter; another type is a ValueError (InvalidArgument).
+template <>
+struct type_caster<hitmm::py_bind::FsPath> {
+  PYBIND11_TYPE_CASTER(hitmm::py_bind::FsPath, const_name("os.PathLike"));
+  bool load(handle src, bool convert);
+  static handle cast(const hitmm::py_bind::FsPath& path, return_value_policy, handle);
+};
+
+}  // namespace pybind11::detail

@@ -1,8 +1,11 @@
 // _hitmm: the native core of the hitmm Python package.
 #include <ATen/ATen.h>
 
+#include <cstring>
+
 #include "bindings.h"
 #include "hitmm/core/errors.h"
+#include "hitmm/core/compute_session.h"
 #include "hitmm/core/runtime.h"
 #include "hitmm/sample/mask_sampler.h"
 #include "hitmm/sample/pipeline.h"
@@ -46,6 +49,37 @@ uint64_t seed_arg(const py::handle& value) {
   return static_cast<uint64_t>(int_arg(value, "seed", 0, static_cast<int64_t>(max_seed)));
 }
 
+}  // namespace hitmm::py_bind
+
+namespace pybind11::detail {
+
+bool type_caster<hitmm::py_bind::FsPath>::load(handle src, bool) {
+  value.value = hitmm::py_bind::path_arg(src);
+  return true;
+}
+
+handle type_caster<hitmm::py_bind::FsPath>::cast(const hitmm::py_bind::FsPath& path, return_value_policy, handle) {
+  return PyUnicode_DecodeFSDefaultAndSize(path.value.data(), static_cast<Py_ssize_t>(path.value.size()));
+}
+
+}  // namespace pybind11::detail
+
+namespace hitmm::py_bind {
+
+std::string path_arg(const py::handle& value) {
+  if (!PyUnicode_Check(value.ptr()) && !PyBytes_Check(value.ptr()) && !PyObject_HasAttrString(value.ptr(), "__fspath__")) {
+    throw InvalidArgument("a path must be a str, bytes or os.PathLike, not " +
+                          std::string(py::str(value.get_type().attr("__name__"))));
+  }
+  PyObject* bytes = nullptr;
+  if (!PyUnicode_FSConverter(value.ptr(), &bytes)) {
+    PyErr_Clear();
+    throw InvalidArgument("a path could not be encoded for the file system (os.fsencode failed)");
+  }
+  const auto owned = py::reinterpret_steal<py::object>(bytes);
+  return std::string(PyBytes_AS_STRING(bytes), static_cast<size_t>(PyBytes_GET_SIZE(bytes)));
+}
+
 std::string text_arg(const py::handle& value, const char* name) {
   if (!PyUnicode_Check(value.ptr())) {
     throw InvalidArgument(std::string(name) + " must be a str, not " + std::string(py::str(value.get_type().attr("__name__"))));
@@ -61,6 +95,24 @@ std::string text_arg(const py::handle& value, const char* name) {
 
 }  // namespace hitmm::py_bind
 
+namespace {
+
+// An error message may hold a file name that is not UTF-8 (a path given as bytes, or as a str
+// with lone surrogates): decoded as Python decodes file names, so the message shows the name the
+// caller gave.
+void set_error(PyObject* type, const char* what) {
+  PyObject* message = PyUnicode_DecodeUTF8(what, static_cast<Py_ssize_t>(std::strlen(what)), "surrogateescape");
+  if (message == nullptr) {
+    PyErr_Clear();
+    PyErr_SetString(type, "(an error whose message could not be decoded)");
+    return;
+  }
+  PyErr_SetObject(type, message);
+  Py_DECREF(message);
+}
+
+}  // namespace
+
 PYBIND11_MODULE(_hitmm, m) {
   namespace py = pybind11;
   m.doc() = "hitmm native core: two-person interactions (motion layer, io, conversion, the Pipeline)";
@@ -73,13 +125,13 @@ PYBIND11_MODULE(_hitmm, m) {
     } catch (const hitmm::Cancelled& e) {
       cancelled(e.what());
     } catch (const hitmm::InvalidArgument& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
+      set_error(PyExc_ValueError, e.what());
     } catch (const hitmm::FormatError& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
+      set_error(PyExc_ValueError, e.what());
     } catch (const hitmm::IoError& e) {
-      PyErr_SetString(PyExc_RuntimeError, e.what());
+      set_error(PyExc_RuntimeError, e.what());
     } catch (const hitmm::Error& e) {
-      PyErr_SetString(PyExc_RuntimeError, e.what());
+      set_error(PyExc_RuntimeError, e.what());
     }
   });
 
@@ -88,8 +140,11 @@ PYBIND11_MODULE(_hitmm, m) {
         [](const py::object& n) {
           hitmm::set_num_threads(static_cast<int>(hitmm::py_bind::int_arg(n, "n", 1, hitmm::max_threads)));
         },
-        py::arg("n"), "Sets libtorch's intra-op thread count, n in [1, 1024] (ValueError otherwise).");
-  m.def("num_threads", &hitmm::num_threads, "libtorch's intra-op thread count.");
+        py::arg("n"),
+        "Pins the threads of each model call to n in [1, 1024] (ValueError otherwise). By default each "
+        "call runs on one thread, and as many calls as there are cores run at once: a seed's result "
+        "then never depends on the machine's load.");
+  m.def("num_threads", &hitmm::call_threads, "The threads each model call runs on (1 unless pinned).");
   const hitmm::SamplingOptions defaults;
   m.attr("SAMPLING_DEFAULTS") = py::dict(
       py::arg("iterations") = defaults.iterations, py::arg("cfg_tmt") = defaults.cfg_tmt,

@@ -19,6 +19,7 @@ packages=(
   wordnet-base  # the lexical front end reads its database (/usr/share/wordnet)
   blender
   xvfb xauth  # the Blender GUI tests (tests/blender/run_gui_tests.py) run Blender's window under xvfb-run
+  clang libclang-rt-14-dev  # scripts/sanitize.sh: ASan/UBSan and libFuzzer (fuzz/)
 )
 
 as_root() {

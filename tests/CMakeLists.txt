@@ -20,6 +20,17 @@ add_test(NAME install_tree_example
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_example.cmake)
 set_tests_properties(install_tree_example PROPERTIES TIMEOUT 900 ENVIRONMENT "HITMM_NUM_THREADS=1")
 
+# ASan + UBSan on the reader layers' tests and 15 s of libFuzzer per reader (scripts/sanitize.sh
+# builds its own clang tree beside this one).
+find_program(CLANGXX_EXECUTABLE clang++)
+if(CLANGXX_EXECUTABLE AND NOT HITMM_SANITIZE)
+  add_test(NAME sanitizers
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/sanitize.sh --seconds 15 --build ${PROJECT_BINARY_DIR}/sanitize)
+  set_tests_properties(sanitizers PROPERTIES TIMEOUT 2400)
+elseif(NOT CLANGXX_EXECUTABLE)
+  message(WARNING "clang++ not found (scripts/setup.sh installs it): the sanitizer and fuzz test is not registered")
+endif()
+
 if(HITMM_BUILD_PYTHON)
   add_test(NAME python_tests
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "hitmm 0.1.0");
   int threads = 0;
   app.add_option("--threads", threads,
-                 "intra-op threads (default: HITMM_NUM_THREADS, or the number of cores)")
+                 "pins the threads (default: HITMM_NUM_THREADS, else one per model call and the cores for training)")
       ->check(CLI::Range(1, hitmm::max_threads));
   app.require_subcommand(1);
   app.parse_complete_callback([&threads] {

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "hitmm/model/crossover.h"
+#include "hitmm/core/compute_session.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/motion/root_relative.h"
@@ -165,6 +166,7 @@ PromptReading Pipeline::read(const std::string& text, bool wordnet, std::vector<
 int64_t Pipeline::frames_per_token() const { return model_->tokenizer->downsampling(); }
 
 int64_t Pipeline::estimate_frames(const std::string& text, bool wordnet, uint64_t seed) const {
+  const ComputeSession session;  // one call at a time, on the idle cores
   const GeneratorModel& m = *model_;
   c10::InferenceMode inference;
   std::vector<std::string> warnings;
@@ -193,6 +195,7 @@ void check_seed(uint64_t seed) {
 }
 
 GenerateResult Pipeline::generate(const GenerateOptions& o, const ProgressCallback& progress) const {
+  const ComputeSession session;  // one call at a time, on the idle cores
   const GeneratorModel& m = *model_;
   const Reporter report(progress);
   check_seed(o.seed);
@@ -294,6 +297,7 @@ GenerateResult Pipeline::edit_window(const Interaction& source, const EditOption
 
 GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
                               const ProgressCallback& progress) const {
+  const ComputeSession session;  // one call at a time, on the idle cores
   const GeneratorModel& m = *model_;
   const Reporter report(progress);
   check_seed(o.seed);

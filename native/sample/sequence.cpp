@@ -7,6 +7,7 @@
 
 #include "hitmm/core/atomic_file.h"
 #include "hitmm/core/file_limits.h"
+#include "hitmm/core/compute_session.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/core/json_fields.h"
 #include "hitmm/text/caption_tokenizer.h"
@@ -150,6 +151,7 @@ void SequenceOptions::validate(const Pipeline& pipeline) const {
 
 GenerateResult generate_sequence(const Pipeline& pipeline, const SequenceOptions& o,
                                  const ProgressCallback& progress) {
+  const ComputeSession session;  // the windows keep one budget
   o.validate(pipeline);
   const int64_t context = sequence_context_frames(pipeline);
   const int64_t per_window = pipeline.max_frames() - context;  // new frames one window holds

@@ -132,6 +132,27 @@ def test_binding_arguments_outside_their_types_are_value_errors(cmu_pair, tmp_pa
     hitmm.set_num_threads(before)
 
 
+def test_paths_are_any_file_system_name_and_other_types_value_errors(cmu_pair, tmp_path):
+    """A path is what Python opens: a str (lone surrogates too: os.fsdecode of a name that is not
+    UTF-8), bytes or os.PathLike; another type is a ValueError, never a TypeError."""
+    inter = hitmm.convert_pair(*[__import__("pathlib").Path(p) for p in cmu_pair])
+    odd = os.path.join(os.fsdecode(bytes(tmp_path)), os.fsdecode(b"caf\xe9.json"))  # '\udce9' inside
+    inter.save_json(odd)
+    assert os.path.exists(os.fsencode(odd))
+    back = hitmm.load_json(odd)
+    assert np.abs(back.joints - inter.joints).max() < 1e-5  # the JSON keeps micrometres
+    assert np.array_equal(hitmm.load_json(os.fsencode(odd)).joints, back.joints)
+    inter.save_json(tmp_path / "path.json")
+    assert hitmm.load_json(tmp_path / "path.json").n_frames == inter.n_frames
+    with pytest.raises(RuntimeError, match="missing"):
+        hitmm.load_json(os.path.join(os.fsdecode(bytes(tmp_path)), "\udc80missing.json"))
+    for bad in (3, None, ["a.json"]):
+        with pytest.raises(ValueError, match="path must be a str, bytes or os.PathLike"):
+            hitmm.load_json(bad)
+    with pytest.raises(ValueError, match="path must be"):
+        hitmm.read_bvh(1.5)
+
+
 @pytest.fixture(scope="module")
 def model():
     return hitmm.load()

@@ -7,6 +7,7 @@ add_executable(hitmm_sample_tests
   cpp/sample/test_contact_refinement.cpp
   cpp/sample/test_sequence.cpp
   cpp/sample/test_hostile_model_dir.cpp
+  cpp/sample/test_compute_session.cpp
 )
 target_link_libraries(hitmm_sample_tests PRIVATE hitmm_sample GTest::gtest_main)
 target_precompile_headers(hitmm_sample_tests PRIVATE <torch/torch.h> <gtest/gtest.h>)
