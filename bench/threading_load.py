@@ -48,6 +48,17 @@ if callers > 1:
 print("RESULT " + json.dumps(out), flush=True)
 '''
 
+BEFORE = """Each model call runs on one intra-op thread unless a count is pinned, and as many calls
+at once as there are cores (core/compute_session.h); more callers wait their turn. Before
+(libtorch's team of one thread per core for every call), on this machine: a 4 s interaction took
+0.16 s idle with two threads and 1.1 s (7x) with one busy process beside it, against 0.135 s on one
+thread; issue 26 measured four concurrent callers at 5.4 s against 0.35 s in sequence, stacks
+spinning in OpenBLAS's exec_blas. One thread per call was as fast as two on this 2-core machine
+idle (0.17-0.20 s against 0.16-0.18 s, within the noise of runs), and it makes the result of a seed
+independent of the load; pin more (`hitmm.set_num_threads`, `HITMM_NUM_THREADS`, `--threads`)
+on a machine with cores to spare.
+"""
+
 CLEARED = ("OMP_", "GOMP_", "OPENBLAS_", "KMP_", "MKL_")
 
 
@@ -114,7 +125,7 @@ def main():
         f.write(f"# In-process generation under load ({result['date']}, {machine})\n\n"
                 "`/usr/bin/python3 bench/threading_load.py`: a 4 s interaction (12 iterations) from "
                 "`hitmm.load().generate()`, median of the repeats, no OMP_/GOMP_/OPENBLAS_ variable set; "
-                "the busy core is a `python3 -c 'while True: pass'` beside it.\n\n" + table + "\n")
+                "the busy core is a `python3 -c 'while True: pass'` beside it.\n\n" + table + "\n\n" + BEFORE)
 
 
 if __name__ == "__main__":
