@@ -16,6 +16,7 @@ while [ $# -gt 0 ]; do
     *) echo "sanitize.sh: unknown option $1 (allowed: --seconds N, --build DIR)" >&2; exit 2 ;;
   esac
 done
+build=$(realpath -m "$build")
 command -v clang++ >/dev/null || { echo "sanitize.sh: clang++ is missing (scripts/setup.sh installs clang)" >&2; exit 2; }
 
 cmake -S "$here" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -36,6 +37,9 @@ findings=$build/findings
 rm -rf "$corpus"
 mkdir -p "$corpus"/{bvh,interaction_json,npy,vocabulary} "$findings"
 cp "$here"/data/cmu/*.bvh "$corpus/bvh/"
+for t in bvh interaction_json npy vocabulary; do  # inputs that once found a problem
+  [ -d "$here/fuzz/corpus/$t" ] && cp "$here/fuzz/corpus/$t"/* "$corpus/$t/"
+done
 find "$here/tests" "$here/examples" "$here/docs" -name '*.json' -size -2M -exec grep -l '"hitmm.interaction"' {} + 2>/dev/null \
   | head -20 | while read -r f; do cp "$f" "$corpus/interaction_json/"; done
 printf '{"format":"hitmm.interaction","version":1,"fps":30,"persons":[]}' > "$corpus/interaction_json/empty.json"

@@ -103,7 +103,7 @@ std::shared_ptr<const GeneratorModel> load_model_dir(const std::string& dir) {
   Json j;
   try {
     j = Json::parse(read_file(manifest, file_limits::manifest));
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number too large
     throw FormatError(manifest + ": not valid JSON: " + e.what());
   }
   if (!j.is_object()) throw FormatError(manifest + ": not a JSON object");

@@ -129,7 +129,7 @@ Vocabulary Vocabulary::from_json(const std::string& text, const std::string& sou
   Json j;
   try {
     j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number too large
     throw fail(std::string("invalid JSON (") + e.what() + ")");
   }
   if (!j.is_object()) throw fail("the top level must be an object");

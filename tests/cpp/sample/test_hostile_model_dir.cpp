@@ -73,6 +73,13 @@ TEST(ModelDirManifest, WrongTypesAreFormatErrorsNamingTheField) {
   }
 }
 
+TEST(ModelDirManifest, ANumberTooLargeIsAFormatErrorNotACrash) {
+  // Found by libFuzzer (fuzz_vocabulary): nlohmann's out_of_range escaped the parse_error catch.
+  const auto dir = test::make_tiny_model("manifest_overflow");
+  write_file_atomic((fs::path(dir) / "manifest.json").string(), "{\"fps\": 6E6664}");
+  expect_error<FormatError>([&] { load_model_dir(dir); }, {"manifest.json", "not valid JSON"});
+}
+
 TEST(ModelDirManifest, ASymlinkLoopIsAnIoErrorNamingTheFolder) {
   const fs::path loop = fs::temp_directory_path() / ("hitmm_loop_" + std::to_string(::getpid()));
   fs::remove(loop);

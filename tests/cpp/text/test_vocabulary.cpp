@@ -62,6 +62,14 @@ TEST(Vocabulary, BuildRefusesInvalidUtf8NamingTheCaption) {
   EXPECT_NE(message.find("UTF-8 is required"), std::string::npos) << message;
 }
 
+TEST(Vocabulary, ANumberTooLargeIsAFormatErrorNotACrash) {
+  // Found by libFuzzer (fuzz/corpus/vocabulary/number_overflow): nlohmann's out_of_range for
+  // "6E6664" escaped the reader's parse_error catch and ended the process.
+  auto message = test::message_of<FormatError>([] { Vocabulary::from_json("6E6664{", "v.json"); });
+  EXPECT_NE(message.find("v.json"), std::string::npos) << message;
+  EXPECT_NE(message.find("invalid JSON"), std::string::npos) << message;
+}
+
 TEST(Vocabulary, EncodeCountsUnknownWords) {
   auto v = Vocabulary::build(kCaptions);
   auto known = v.encode("The person waves", 65);
