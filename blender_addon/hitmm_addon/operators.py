@@ -133,18 +133,24 @@ class HITMM_OT_generate(_ModelJob, bpy.types.Operator):
 def marker_segments(scene):
     """The timeline markers named with prompts, in frame order, as segments: each lasts until the
     next marker; the last one until the scene's end frame (estimated when the end is not after
-    it). -> (first frame, [(text, seconds, persons)])."""
+    it). Lengths are in frames: the take plays at the model's rate (the scene is set to it), so a
+    prompt starts on its marker's frame whatever the scene's rate was. -> (first frame,
+    [{"text", "frames" (None: estimated)}])."""
     markers = sorted((m for m in scene.timeline_markers if m.name.strip()), key=lambda m: m.frame)
     if len(markers) < 2:
         raise ValueError("Put two or more timeline markers named with prompts (M adds one, F2 names it)")
-    fps = scene.render.fps / scene.render.fps_base
     segments = []
     for i, m in enumerate(markers):
         end = markers[i + 1].frame if i + 1 < len(markers) else scene.frame_end + 1
         if end <= m.frame and i + 1 < len(markers):
             raise ValueError(f"Markers '{m.name}' and '{markers[i + 1].name}' are on the same frame")
-        segments.append({"text": m.name.strip(), "seconds": (end - m.frame) / fps if end > m.frame else None})
+        segments.append({"text": m.name.strip(), "frames": end - m.frame if end > m.frame else None})
     return markers[0].frame, segments
+
+
+def _timed(segments, fps):
+    """Segments with frames -> the model's {"text", "seconds"} at its frame rate."""
+    return [{"text": g["text"], "seconds": None if g["frames"] is None else g["frames"] / fps} for g in segments]
 
 
 def _read_as(interaction):
@@ -167,7 +173,11 @@ class HITMM_OT_generate_sequence(_ModelJob, bpy.types.Operator):
         args = dict(seed=s.seed, iterations=s.iterations, cfg_tmt=s.cfg_tmt, cfg_trt=s.cfg_trt,
                     temperature=s.temperature, top_k=s.top_k, choice_noise=s.choice_noise,
                     refine=s.refine, wordnet=s.wordnet)
-        return lambda progress: native.get_model(model_dir).generate_sequence(segments, progress=progress, **args)
+
+        def work(progress):
+            model = native.get_model(model_dir)
+            return model.generate_sequence(_timed(segments, model.fps), progress=progress, **args)
+        return work
 
     def finish(self, context, result):
         scene = context.scene

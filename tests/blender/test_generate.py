@@ -140,3 +140,35 @@ def test_generate_from_markers_needs_two_named_markers():
     before = sup.counts()
     sup.expect_error(bpy.ops.hitmm.generate_sequence, "two or more timeline markers")
     assert sup.counts() == before
+
+
+def test_a_long_take_from_markers_is_keyed_throughout_and_edits_inside():
+    """22 s from three markers (more than one generation's 10 s), then an edit in its middle:
+    keys over the whole take; the edit changes the interaction only inside its range."""
+    scene = real_model_scene()
+    scene.frame_start, scene.frame_end = 1, 660
+    for frame, text in ((1, "two people walk toward each other"), (301, "two people shake hands"),
+                        (451, "they walk side by side")):
+        scene.timeline_markers.new(text, frame=frame)
+    assert bpy.ops.hitmm.generate_sequence() == {'FINISHED'}
+    s = scene.hitmm
+    take = s.takes[0]
+    inter = sup.take_interaction(take)
+    spans = [(g["first"], g["end"]) for g in inter.segments]
+    assert inter.n_frames == 660 and spans == [(0, 300), (300, 450), (450, 660)], (inter.n_frames, spans)
+    for obj in (s.person1, s.person2):
+        start, end = obj.animation_data.action.frame_range
+        assert start <= 1 and end >= 660, (obj.name, start, end)
+    travel = np.linalg.norm(inter.joints[:, -1, 0] - inter.joints[:, 0, 0], axis=-1)
+    assert (travel > 0.3).any(), f"nobody moved over 22 s: {travel}"
+    scene.timeline_markers.clear()
+    scene.use_preview_range = True
+    scene.frame_preview_start, scene.frame_preview_end = 401, 460
+    s.edit_prompt, s.edit_persons = "the second person waves", 'second'
+    assert bpy.ops.hitmm.edit() == {'FINISHED'}, s.last_status
+    edited = sup.take_interaction(s.takes[s.active_take])
+    assert edited.n_frames == 660
+    assert np.array_equal(edited.joints[:, :400], inter.joints[:, :400])
+    assert np.array_equal(edited.joints[:, 460:], inter.joints[:, 460:])
+    assert np.array_equal(edited.joints[0], inter.joints[0]), "person 1 is kept"
+    assert np.abs(edited.joints[1, 400:460] - inter.joints[1, 400:460]).max() > 0.01
