@@ -35,9 +35,10 @@ done
 corpus=$build/corpus
 findings=$build/findings
 rm -rf "$corpus"
-mkdir -p "$corpus"/{bvh,interaction_json,npy,vocabulary} "$findings"
+mkdir -p "$corpus"/{bvh,interaction_json,manifest,npy,vocabulary} "$findings"
 cp "$here"/data/cmu/*.bvh "$corpus/bvh/"
-for t in bvh interaction_json npy vocabulary; do  # inputs that once found a problem
+cp "$here/models/default/manifest.json" "$corpus/manifest/"
+for t in bvh interaction_json manifest npy vocabulary; do  # inputs that once found a problem
   [ -d "$here/fuzz/corpus/$t" ] && cp "$here/fuzz/corpus/$t"/* "$corpus/$t/"
 done
 find "$here/tests" "$here/examples" "$here/docs" -name '*.json' -size -2M -exec grep -l '"hitmm.interaction"' {} + 2>/dev/null \
@@ -55,7 +56,7 @@ with open(os.path.join(corpus, "vocabulary", "small.json"), "w") as f:
                "words": ["two", "people", "shake", "hands"], "counts": [9, 9, 3, 3]}, f)
 PY
 status=0
-for t in bvh interaction_json npy vocabulary; do
+for t in bvh interaction_json manifest npy vocabulary; do
   echo "== fuzz_$t for $seconds s"
   if ! (cd "$findings" && "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=4096 \
         -print_final_stats=1 "$corpus/$t" > "$findings/fuzz_$t.log" 2>&1); then
