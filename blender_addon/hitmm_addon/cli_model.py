@@ -61,6 +61,15 @@ def interaction_from_json(text, source_name="interaction"):
     return interaction_file.from_json(text, source_name=source_name)
 
 
+def _failure(command, status, lines):
+    """The exception for a run of `hitmm command` that ended with status != 0: ValueError for a
+    bad value (status 2), else ExecutableError; the message is its stderr without the prefix."""
+    prefix = f"hitmm {command}: "
+    message = "; ".join(e[len(prefix):] if e.startswith(prefix) else e for e in lines if e.strip()) or \
+        f"hitmm {command} ended with status {status}"
+    return (ValueError if status == BAD_VALUE_STATUS else ExecutableError)(message)
+
+
 def _is_number(word):
     try:
         float(word)
@@ -88,8 +97,7 @@ class CliModel:
             argv = [self.executable, "info", "--json"] + (["--model", self._model_dir] if self._model_dir else [])
             run = subprocess.run(argv, capture_output=True, text=True, timeout=120)
             if run.returncode != 0:
-                message = run.stderr.strip().removeprefix("hitmm info: ") or f"hitmm info ended with status {run.returncode}"
-                raise (ValueError if run.returncode == BAD_VALUE_STATUS else ExecutableError)(message)
+                raise _failure("info", run.returncode, run.stderr.splitlines())
             self._info = json.loads(run.stdout)
         return self._info
 
@@ -143,10 +151,7 @@ class CliModel:
         if cancelled:
             raise Cancelled("cancelled")
         if status != 0:
-            prefix = f"hitmm {argv[1]}: "
-            message = "; ".join(e[len(prefix):] if e.startswith(prefix) else e for e in errors) or \
-                f"{os.path.basename(argv[0])} {argv[1]} ended with status {status}"
-            raise (ValueError if status == BAD_VALUE_STATUS else ExecutableError)(message)
+            raise _failure(argv[1], status, errors)
 
     def generate(self, text, seconds=None, frames=None, seed=0, variations=1, iterations=12, cfg_tmt=2.0,
                  cfg_trt=3.0, temperature=1.0, top_k=0, choice_noise=0.0, progress=None, wordnet=True, refine=True):
