@@ -39,38 +39,30 @@ if(HITMM_BUILD_PYTHON)
 
   find_program(BLENDER_EXECUTABLE blender)
   if(BLENDER_EXECUTABLE)
-    add_test(NAME blender_tests
-      COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --python-exit-code 1
-              --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_tests.py)
-    set_tests_properties(blender_tests PROPERTIES
-      ENVIRONMENT "PYTHONPATH=${HITMM_PYTHON_DIR};HITMM_TEST_DATA_DIR=${HITMM_TEST_DATA_DIR};HITMM_CLI=$<TARGET_FILE:hitmm>")
-    # The same tests with the add-on running the model out of process (the hitmm executable), as in
-    # a Blender whose Python cannot import the native module.
-    add_test(NAME blender_tests_executable
-      COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --python-exit-code 1
-              --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_tests.py)
-    set_tests_properties(blender_tests_executable PROPERTIES
-      ENVIRONMENT "PYTHONPATH=${HITMM_PYTHON_DIR};HITMM_TEST_DATA_DIR=${HITMM_TEST_DATA_DIR};HITMM_CLI=$<TARGET_FILE:hitmm>;HITMM_ADDON_BACKEND=executable")
-    # The add-on in a real window (its threaded, modal Generate; undo): needs an X server, Xvfb.
+    # The add-on in a real window (its threaded, modal Generate; undo) needs an X server, Xvfb.
     find_program(XVFB_RUN_EXECUTABLE xvfb-run)
-    if(XVFB_RUN_EXECUTABLE)
-      add_test(NAME blender_gui_tests
-        COMMAND ${XVFB_RUN_EXECUTABLE} -a -s "-screen 0 1024x768x24"
-                ${BLENDER_EXECUTABLE} --factory-startup --window-geometry 0 0 800 600 --enable-event-simulate
-                --python-exit-code 1 --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_gui_tests.py)
-      set_tests_properties(blender_gui_tests PROPERTIES
-        ENVIRONMENT "PYTHONPATH=${HITMM_PYTHON_DIR};HITMM_TEST_DATA_DIR=${HITMM_TEST_DATA_DIR}"
-        TIMEOUT 300)
-      add_test(NAME blender_gui_tests_executable
-        COMMAND ${XVFB_RUN_EXECUTABLE} -a -s "-screen 0 1024x768x24"
-                ${BLENDER_EXECUTABLE} --factory-startup --window-geometry 0 0 800 600 --enable-event-simulate
-                --python-exit-code 1 --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_gui_tests.py)
-      set_tests_properties(blender_gui_tests_executable PROPERTIES
-        ENVIRONMENT "PYTHONPATH=${HITMM_PYTHON_DIR};HITMM_TEST_DATA_DIR=${HITMM_TEST_DATA_DIR};HITMM_CLI=$<TARGET_FILE:hitmm>;HITMM_ADDON_BACKEND=executable"
-        TIMEOUT 300)
-    else()
+    if(NOT XVFB_RUN_EXECUTABLE)
       message(WARNING "xvfb-run not found (Debian packages xvfb, xauth): the Blender GUI tests are not registered")
     endif()
+    # Each suite twice: the model in Blender's Python, and (_executable) out of process through the
+    # hitmm executable, as in a Blender whose Python cannot import the native module.
+    foreach(variant "" "_executable")
+      set(env "PYTHONPATH=${HITMM_PYTHON_DIR}" "HITMM_TEST_DATA_DIR=${HITMM_TEST_DATA_DIR}" "HITMM_CLI=$<TARGET_FILE:hitmm>")
+      if(variant)
+        list(APPEND env "HITMM_ADDON_BACKEND=executable")
+      endif()
+      add_test(NAME blender_tests${variant}
+        COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --python-exit-code 1
+                --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_tests.py)
+      set_tests_properties(blender_tests${variant} PROPERTIES ENVIRONMENT "${env}")
+      if(XVFB_RUN_EXECUTABLE)
+        add_test(NAME blender_gui_tests${variant}
+          COMMAND ${XVFB_RUN_EXECUTABLE} -a -s "-screen 0 1024x768x24"
+                  ${BLENDER_EXECUTABLE} --factory-startup --window-geometry 0 0 800 600 --enable-event-simulate
+                  --python-exit-code 1 --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_gui_tests.py)
+        set_tests_properties(blender_gui_tests${variant} PROPERTIES ENVIRONMENT "${env}" TIMEOUT 300)
+      endif()
+    endforeach()
   else()
     message(WARNING "blender not found: the headless Blender tests are not registered")
   endif()
