@@ -4,20 +4,17 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <string>
 
+#include "fuzz_input_file.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/sample/model_dir.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::string dir = "/tmp/hitmm_fuzz_model_" + std::to_string(getpid());
   std::filesystem::create_directories(dir);
-  std::FILE* f = std::fopen((dir + "/manifest.json").c_str(), "wb");
-  if (f == nullptr) return 0;
-  std::fwrite(data, 1, size, f);
-  std::fclose(f);
+  if (!hitmm::fuzz::write_input(dir + "/manifest.json", data, size)) return 0;
   try {
     hitmm::load_model_dir(dir);
   } catch (const hitmm::Error&) {

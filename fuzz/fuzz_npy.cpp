@@ -3,18 +3,15 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <string>
 
+#include "fuzz_input_file.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/motion/npy.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::string path = "/tmp/hitmm_fuzz_npy_" + std::to_string(getpid()) + ".npy";
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (f == nullptr) return 0;
-  std::fwrite(data, 1, size, f);
-  std::fclose(f);
+  if (!hitmm::fuzz::write_input(path, data, size)) return 0;
   try {
     hitmm::read_npy(path);
   } catch (const hitmm::Error&) {
