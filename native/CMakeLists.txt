@@ -43,6 +43,7 @@ add_library(hitmm_data STATIC
   data/interhuman_dataset.cpp
   data/augment.cpp
   data/batches.cpp
+  data/action_specs.cpp
   data/contact_specs.cpp
   data/interaction_accuracy.cpp
   ${HITMM_SYNTH_SOURCES}

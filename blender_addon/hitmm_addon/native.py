@@ -6,6 +6,7 @@ import importlib
 import os
 import sys
 import threading
+import time
 
 from . import abi, cli_model
 
@@ -20,17 +21,21 @@ source = ""
 BACKEND_ENV = "HITMM_ADDON_BACKEND"  # "module" or "executable" forces one (tests), else automatic
 BACKENDS = ("auto", "module", "executable")
 _settings = {"backend": "auto", "executable": ""}
+# A failed load is tried again after RETRY_SECONDS, or at once when what it depends on changes: the
+# panel asks on every redraw, and each try with a wrong executable starts a process.
+RETRY_SECONDS = 5.0
+_failed = None  # (what the failed try depended on, time.monotonic() of it)
 
 
 def configure(backend="auto", executable=""):
     """The add-on preferences' choice: "auto" (the module, else the executable), "module" or
     "executable", and the executable's path ("": $HITMM_CLI, bin/hitmm in the add-on, PATH)."""
-    global hitmm, problem
+    global hitmm, problem, _failed
     if backend not in BACKENDS:
         raise ValueError(f"backend {backend!r}: allowed are {', '.join(BACKENDS)}")
     if (backend, executable) != (_settings["backend"], _settings["executable"]):
         _settings.update(backend=backend, executable=executable)
-        hitmm, problem = None, None
+        hitmm, problem, _failed = None, None, None
         forget_models()
 
 
@@ -88,11 +93,27 @@ def _load_executable(why_not_module):
     return hitmm
 
 
+def _depends_on():
+    return (backend(), _settings["executable"], os.environ.get(cli_model.EXECUTABLE_ENV, ""),
+            os.environ.get("PATH", ""))
+
+
 def load():
-    """The hitmm package, or the out-of-process stand-in for it; None (and `problem`) when neither."""
-    global problem
+    """The hitmm package, or the out-of-process stand-in for it; None (and `problem`) when neither.
+    A failure is remembered for RETRY_SECONDS unless the settings or the environment change."""
+    global _failed
     if hitmm is not None:
         return hitmm
+    key = _depends_on()
+    if _failed is not None and _failed[0] == key and time.monotonic() - _failed[1] < RETRY_SECONDS:
+        return None
+    found = _try_load()
+    _failed = None if found is not None else (key, time.monotonic())
+    return found
+
+
+def _try_load():
+    global problem
     mode = backend()
     if mode not in BACKENDS:
         problem = f"${BACKEND_ENV} = {mode!r}: allowed are {', '.join(BACKENDS)}"

@@ -77,6 +77,11 @@ const KindContactSpec* Setup::spec(size_t k) const {
   return it == specs.end() ? nullptr : &it->second;
 }
 
+const KindActionSpecs* Setup::action(size_t k) const {
+  const auto it = actions.find(kinds.at(k));
+  return it == actions.end() ? nullptr : &it->second;
+}
+
 Setup set_up(const EvaluationOptions& o, const Say& say) {
   const std::string model_dir = o.model_dir.empty() ? default_model_dir() : o.model_dir;
   Setup s(Pipeline::load(model_dir));
@@ -101,6 +106,7 @@ Setup set_up(const EvaluationOptions& o, const Say& say) {
   s.text = s.evaluator->embed_texts(captions);     // [N, E]
   s.gt = s.evaluator->embed_motions(gt_features);  // [N, E]
   s.specs = derive_contact_specs(o.data);
+  s.actions = derive_action_specs(o.data, s.pipeline.fps());
   return s;
 }
 

@@ -3,11 +3,12 @@
 //              at the start, the middle or the end is regenerated (both persons, or person 2
 //              alone) with the caption of the next clip of another kind; the region alone is
 //              graded by the evaluator against that caption (R-precision top 3) and, for a contact
-//              kind, by whether the kind's defining contact happens inside it; beside it, the same
+//              kind, by whether the kind's defining contact happens inside it, and by whether the
+//              edited persons do their defining actions of the new kind (action_specs.h); beside it, the same
 //              captions generated whole at the region's length, graded the same way.
 //   reaction   person 1 kept from the data, person 2 regenerated over the whole clip from the
-//              clip's own caption; graded against the data: top 3, the kind's contact, the pelvis
-//              distance over time.
+//              clip's own caption; graded against the data: top 3, the kind's contact, person 2's
+//              defining action, the pelvis distance over time.
 // Every edit is also checked to return the frames outside its region exactly as given.
 #include <torch/torch.h>
 
@@ -72,9 +73,26 @@ struct ContactCount {
   double rate() const { return clips > 0 ? static_cast<double>(happened) / static_cast<double>(clips) : 0.0; }
 };
 
+// The edited persons' defining actions of the new kind (both persons, or person 2 alone).
+struct ActionCount {
+  int64_t gradings = 0, happened = 0;
+  void add(const KindActionSpecs* specs, const at::Tensor& joints, EditPersons persons, double fps) {
+    if (specs == nullptr) return;
+    for (int person = persons == EditPersons::both ? 0 : 1; person < 2; ++person) {
+      const auto& spec = (*specs)[static_cast<size_t>(person)];
+      if (!spec) continue;
+      ++gradings;
+      happened += action_happens(joints, *spec, fps) ? 1 : 0;
+    }
+  }
+  double rate() const { return gradings > 0 ? static_cast<double>(happened) / static_cast<double>(gradings) : 0.0; }
+};
+
 struct Whole {
   double top3 = 0.0;
   ContactCount contact;
+  ActionCount both, second;  // the actions of both persons / of person 2
+  const ActionCount& action(EditPersons persons) const { return persons == EditPersons::both ? both : second; }
 };
 
 // The new texts generated whole at `frames` frames.
@@ -93,6 +111,8 @@ Whole generate_whole(const Setup& s, const EvaluationOptions& o, const Plan& p, 
     const auto made = s.pipeline.generate(go).interactions.front();
     features.push_back(evaluator_features(made.joints, made.rotations));
     w.contact.add(s.spec(p.donors[c]), made.joints);
+    w.both.add(s.action(p.donors[c]), made.joints, EditPersons::both, s.pipeline.fps());
+    w.second.add(s.action(p.donors[c]), made.joints, EditPersons::second, s.pipeline.fps());
   }
   w.top3 = top3_of(text, features, s, o, rng);
   return w;
@@ -108,6 +128,7 @@ EditAccuracyRow edit_regions(const Setup& s, const EvaluationOptions& o, const P
   row.clips = static_cast<int64_t>(p.rows.size());
   std::vector<at::Tensor> features;
   ContactCount contact;
+  ActionCount action;
   double seams = 0.0;
   for (size_t c = 0; c < p.rows.size(); ++c) {
     const size_t i = s.usable[p.rows[c]];
@@ -126,6 +147,7 @@ EditAccuracyRow edit_regions(const Setup& s, const EvaluationOptions& o, const P
     const auto region = edited.joints.slice(1, first, end);  // [2, frames, 22, 3]
     features.push_back(evaluator_features(region, edited.rotations.slice(1, first, end)));
     contact.add(s.spec(p.donors[c]), region);
+    action.add(s.action(p.donors[c]), region, persons, s.pipeline.fps());
     seams += seam_ratio(edited.joints, first, end);
     row.outside_unchanged = row.outside_unchanged && same_outside(edited.joints, source.joints, first, end);
   }
@@ -134,6 +156,9 @@ EditAccuracyRow edit_regions(const Setup& s, const EvaluationOptions& o, const P
   row.contact_clips = contact.clips;
   row.contact_rate = contact.rate();
   row.whole_contact_rate = whole.contact.rate();
+  row.action_gradings = action.gradings;
+  row.action_rate = action.rate();
+  row.whole_action_rate = whole.action(persons).rate();
   row.seam_jerk_ratio = seams / static_cast<double>(std::max<size_t>(1, p.rows.size()));
   return row;
 }
@@ -146,6 +171,7 @@ EditAccuracyRow reactions(const Setup& s, const EvaluationOptions& o, const Plan
   std::vector<double> pelvis;
   std::vector<int64_t> rows;
   ContactCount made_contact, data_contact;
+  ActionCount made_action, data_action;
   double seconds = 0.0;
   for (size_t c = 0; c < p.rows.size(); ++c) {
     const size_t k = p.rows[c], i = s.usable[k];
@@ -163,6 +189,8 @@ EditAccuracyRow reactions(const Setup& s, const EvaluationOptions& o, const Plan
     features.push_back(evaluator_features(edited.joints, edited.rotations));
     made_contact.add(s.spec(k), edited.joints);
     data_contact.add(s.spec(k), s.clips.joints[i]);
+    made_action.add(s.action(k), edited.joints, EditPersons::second, s.pipeline.fps());
+    data_action.add(s.action(k), s.clips.joints[i], EditPersons::second, s.pipeline.fps());
     pelvis.push_back(grade_interaction(edited.joints, s.clips.joints[i], s.kinds[k], s.spec(k)).pelvis_error_m);
     row.outside_unchanged = row.outside_unchanged && edited.joints[0].equal(source.joints[0]);
     rows.push_back(static_cast<int64_t>(k));
@@ -177,6 +205,9 @@ EditAccuracyRow reactions(const Setup& s, const EvaluationOptions& o, const Plan
   row.contact_clips = made_contact.clips;
   row.contact_rate = made_contact.rate();
   row.whole_contact_rate = data_contact.rate();
+  row.action_gradings = made_action.gradings;
+  row.action_rate = made_action.rate();
+  row.whole_action_rate = data_action.rate();
   row.pelvis_error_cm = 100.0 * quantile(pelvis, 0.5);
   row.seam_jerk_ratio = 1.0;
   return row;
@@ -208,14 +239,16 @@ std::vector<EditAccuracyRow> grade_edit_accuracy(const Setup& s, const Evaluatio
         const auto& r = out.back();
         say("edit accuracy " + r.persons + " " + r.where + " " + std::to_string(seconds) + " s: top-3 " +
             std::to_string(r.top3) + " (whole " + std::to_string(r.whole_top3) + "), contact " +
-            std::to_string(r.contact_rate) + " (whole " + std::to_string(r.whole_contact_rate) + ")");
+            std::to_string(r.contact_rate) + " (whole " + std::to_string(r.whole_contact_rate) + "), action " +
+            std::to_string(r.action_rate) + " (whole " + std::to_string(r.whole_action_rate) + ")");
       }
     }
   }
   out.push_back(reactions(s, o, p, rng));
   say("reactions: top-3 " + std::to_string(out.back().top3) + " (data " + std::to_string(out.back().whole_top3) +
       "), contact " + std::to_string(out.back().contact_rate) + " (data " +
-      std::to_string(out.back().whole_contact_rate) + ")");
+      std::to_string(out.back().whole_contact_rate) + "), action " + std::to_string(out.back().action_rate) +
+      " (data " + std::to_string(out.back().whole_action_rate) + ")");
   return out;
 }
 

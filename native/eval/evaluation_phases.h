@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "hitmm/data/action_specs.h"
 #include "hitmm/data/interaction_accuracy.h"
 #include "hitmm/eval/evaluation.h"
 #include "hitmm/eval/evaluator.h"
@@ -51,7 +52,9 @@ struct Setup {
   at::Tensor text, gt;                             // [N, E] embeddings of the usable clips
   std::vector<std::string> kinds;                  // per usable clip
   std::map<std::string, KindContactSpec> specs;    // contact kinds of the data
+  std::map<std::string, KindActionSpecs> actions;  // each kind's persons' defining actions
   const KindContactSpec* spec(size_t k) const;     // of usable clip k; null when none
+  const KindActionSpecs* action(size_t k) const;   // of usable clip k; null when none
 };
 Setup set_up(const EvaluationOptions& o, const Say& say);
 

@@ -135,6 +135,9 @@ std::string EvaluationReport::to_json() const {
                                       {"contact_clips", e.contact_clips},
                                       {"contact_rate", e.contact_rate},
                                       {"whole_contact_rate", e.whole_contact_rate},
+                                      {"action_gradings", e.action_gradings},
+                                      {"action_rate", e.action_rate},
+                                      {"whole_action_rate", e.whole_action_rate},
                                       {"seam_jerk_ratio", e.seam_jerk_ratio},
                                       {"pelvis_error_cm", e.pelvis_error_cm},
                                       {"outside_unchanged", e.outside_unchanged}});
@@ -224,14 +227,16 @@ std::string EvaluationReport::to_markdown() const {
   if (!edit_accuracy.empty()) {
     md << "\n| Edit accuracy (" << edit_accuracy.front().clips
        << " clips; new text: the caption of a clip of another kind) | Region | R Precision Top 3↑ (whole "
-          "generation) | Contact rate↑ (whole generation; clips) | Seam jerk ratio | Outside kept |\n"
-          "|---|---|---|---|---|---|\n";
+          "generation) | Contact rate↑ (whole generation; clips) | Action rate↑ (whole generation; persons) | Seam "
+          "jerk ratio | Outside kept |\n"
+          "|---|---|---|---|---|---|---|\n";
     for (const auto& e : edit_accuracy) {
       const bool reaction = e.persons == "reaction";
       md << "| " << (reaction ? "reaction: person 2 regenerated, person 1 kept (vs the data)" : e.persons) << " | "
          << (reaction ? "whole clip" : e.where + " " + fixed(e.seconds, 0) + " s") << " | " << fixed(e.top3, 3)
          << " (" << fixed(e.whole_top3, 3) << ") | " << fixed(e.contact_rate, 2) << " ("
-         << fixed(e.whole_contact_rate, 2) << "; " << e.contact_clips << ") | "
+         << fixed(e.whole_contact_rate, 2) << "; " << e.contact_clips << ") | " << fixed(e.action_rate, 2) << " ("
+         << fixed(e.whole_action_rate, 2) << "; " << e.action_gradings << ") | "
          << (reaction ? "pelvis error " + fixed(e.pelvis_error_cm, 1) + " cm" : fixed(e.seam_jerk_ratio, 2)) << " | "
          << (e.outside_unchanged ? "yes" : "NO") << " |\n";
     }

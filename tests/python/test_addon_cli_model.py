@@ -131,3 +131,28 @@ def test_a_file_that_is_not_hitmm_is_refused_as_the_executable(tmp_path):
     fake.chmod(0o755)
     with pytest.raises(cli_model.ExecutableError, match="not the hitmm executable"):
         cli_model.Backend(str(fake))
+
+
+def test_a_failed_load_is_tried_again_only_after_a_while_or_when_the_settings_change(tmp_path, monkeypatch):
+    """The panel asks for the model on every redraw: a wrong executable must not start a process
+    each time."""
+    native = _addon_module("native")
+    runs = tmp_path / "runs"
+    wrong = tmp_path / "not_hitmm"
+    wrong.write_text(f"#!/bin/sh\necho run >> {runs}\necho 'something else 1.0'\n")
+    wrong.chmod(0o755)
+    clock = [1000.0]
+    monkeypatch.setattr(native.time, "monotonic", lambda: clock[0])
+    native.configure("executable", str(wrong))
+    try:
+        for _ in range(3):
+            assert native.load() is None
+        assert "is not the hitmm executable" in native.problem, native.problem
+        assert runs.read_text().count("run") == 1
+        clock[0] += native.RETRY_SECONDS + 1
+        assert native.load() is None
+        assert runs.read_text().count("run") == 2
+        native.configure("executable", CLI)  # a new setting is tried at once
+        assert native.load() is not None, native.problem
+    finally:
+        native.configure("auto", "")

@@ -263,6 +263,7 @@ DataStats compute_data_stats(const std::string& root, int threads) {
   out.penetration_mean_cm = total.pen_frames ? total.pen_sum / total.pen_frames : 0.0;
   out.handshake_max_cm = total.handshake_max;
   out.contact_specs = derive_contact_specs({root});
+  out.action_specs = derive_action_specs({root}, 30.0);  // InterHuman-format folders hold 30 fps
   out.accuracy = ground_truth_accuracy(root, out.contact_specs, threads, out.nonfinite_clips);
   return out;
 }
@@ -320,6 +321,15 @@ std::string format_data_stats(const DataStats& s, const std::vector<StatsCheck>&
   if (!s.contact_specs.empty()) {
     o << "\ncontact specs (from contacts.tsv):\n";
     for (const auto& [kind, spec] : s.contact_specs) o << "  " << kind << ": " << describe_contact_spec(spec) << "\n";
+  }
+  if (!s.action_specs.empty()) {
+    o << "\naction specs (each person's measure that sets the kind apart; " << action_clips_per_kind
+      << " clips per kind):\n";
+    for (const auto& [kind, persons] : s.action_specs) {
+      o << "  " << kind << ":";
+      for (const auto& spec : persons) o << (spec ? "  " + describe_action_spec(*spec) : "");
+      o << (persons[0] || persons[1] ? "\n" : "  none\n");
+    }
   }
   o << "\nchecks:\n";
   for (const auto& c : checks) {

@@ -3,6 +3,7 @@
 add_executable(hitmm_data_tests
   cpp/data/test_cmu_pair.cpp
   cpp/data/test_dataset.cpp
+  cpp/data/test_action_specs.cpp
   cpp/data/test_contact_specs.cpp
   cpp/data/test_interaction_accuracy.cpp
 )

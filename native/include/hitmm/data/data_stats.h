@@ -9,6 +9,7 @@
 
 #include <ATen/core/Tensor.h>
 
+#include "hitmm/data/action_specs.h"
 #include "hitmm/data/interaction_accuracy.h"
 
 namespace hitmm {
@@ -51,6 +52,7 @@ struct DataStats {
   double penetration_mean_cm = 0;
   double handshake_max_cm = -1;  // -1 when the dataset has no handshake contacts
   std::map<std::string, KindContactSpec> contact_specs;  // derived from contacts.tsv
+  std::map<std::string, KindActionSpecs> action_specs;   // derived from the kinds' clips (action_specs.h)
   std::vector<KindAccuracy> accuracy;                    // the ground truth graded against itself
   std::vector<std::string> nonfinite_clips;  // ids (sorted) of clips whose positions hold NaN or
                                              // infinity: left out of every figure, a failed check
