@@ -15,10 +15,14 @@ endif()
 if(HITMM_SANITIZE)
   # scripts/sanitize.sh: a separate build tree for the sanitizer runs of the C++ tests and fuzzers.
   set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  # Line tables only: the reports keep file:line while the tree stays small on a small disk (full -g
+  # over the torch headers filled the disk of a CI machine).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    add_compile_options(-fsanitize=fuzzer-no-link)
+    add_compile_options(-gline-tables-only -fsanitize=fuzzer-no-link)
+  else()
+    add_compile_options(-g1)
   endif()
 endif()
 

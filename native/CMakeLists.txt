@@ -16,6 +16,8 @@ add_library(hitmm_core STATIC
 target_include_directories(hitmm_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(hitmm_core PUBLIC torch nlohmann_json::nlohmann_json)
+# One precompiled <torch/torch.h> for every library (about 0.6 GB each: one per library filled a
+# CI machine's disk); the libraries share their flags, their extra definitions do not touch torch.
 target_precompile_headers(hitmm_core PRIVATE <torch/torch.h>)
 
 # motion: skeleton, rotations, kinematics, 262-d features, normaliser, Interaction, io.
@@ -55,19 +57,19 @@ target_precompile_headers(hitmm_data REUSE_FROM hitmm_motion)
 include(text/sources.cmake)
 add_library(hitmm_text STATIC ${HITMM_TEXT_SOURCES})
 target_link_libraries(hitmm_text PUBLIC hitmm_core)
-target_precompile_headers(hitmm_text PRIVATE <torch/torch.h>)
+target_precompile_headers(hitmm_text REUSE_FROM hitmm_core)
 
 # tokenizer: the single-person RVQ-VAE shared by both persons.
 include(tokenizer/sources.cmake)
 add_library(hitmm_tokenizer STATIC ${HITMM_TOKENIZER_SOURCES})
 target_link_libraries(hitmm_tokenizer PUBLIC hitmm_motion)
-target_precompile_headers(hitmm_tokenizer PRIVATE <torch/torch.h>)
+target_precompile_headers(hitmm_tokenizer REUSE_FROM hitmm_core)
 
 # model: crossover merge/split, identity-aware PE, TMT, TRT, length estimator.
 include(model/sources.cmake)
 add_library(hitmm_model STATIC ${HITMM_MODEL_SOURCES})
 target_link_libraries(hitmm_model PUBLIC hitmm_tokenizer hitmm_text PRIVATE nlohmann_json::nlohmann_json)
-target_precompile_headers(hitmm_model PRIVATE <torch/torch.h>)
+target_precompile_headers(hitmm_model REUSE_FROM hitmm_core)
 
 # sample: the mask and residual samplers, editing, the model folder and the Pipeline.
 add_library(hitmm_sample STATIC
@@ -87,7 +89,7 @@ add_library(hitmm_sample STATIC
 target_link_libraries(hitmm_sample PUBLIC hitmm_model hitmm_motion PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(hitmm_sample PRIVATE
   HITMM_DEFAULT_MODEL_DIR="${PROJECT_SOURCE_DIR}/models/default")
-target_precompile_headers(hitmm_sample PRIVATE <torch/torch.h>)
+target_precompile_headers(hitmm_sample REUSE_FROM hitmm_core)
 
 # train: one trainer per stage, schedules, checkpoints.
 add_library(hitmm_train STATIC
@@ -106,7 +108,7 @@ add_library(hitmm_train STATIC
 target_link_libraries(hitmm_train PUBLIC hitmm_data hitmm_sample PRIVATE nlohmann_json::nlohmann_json)
 # c10d's Gloo process group (libtorch's own distributed engine; Gloo's headers from libgloo-dev).
 set_source_files_properties(train/distributed.cpp PROPERTIES COMPILE_DEFINITIONS USE_C10D_GLOO SKIP_PRECOMPILE_HEADERS ON)
-target_precompile_headers(hitmm_train PRIVATE <torch/torch.h>)
+target_precompile_headers(hitmm_train REUSE_FROM hitmm_core)
 
 # eval: the evaluator, the metrics, `hitmm eval`, and the generation benchmark.
 add_library(hitmm_eval STATIC
@@ -126,7 +128,7 @@ add_library(hitmm_eval STATIC
   eval/generation_benchmark.cpp
 )
 target_link_libraries(hitmm_eval PUBLIC hitmm_data hitmm_sample hitmm_train PRIVATE nlohmann_json::nlohmann_json)
-target_precompile_headers(hitmm_eval PRIVATE <torch/torch.h>)
+target_precompile_headers(hitmm_eval REUSE_FROM hitmm_core)
 
 # The hitmm command.
 add_executable(hitmm

@@ -45,6 +45,9 @@ def test_eval_writes_the_table_with_ground_truth_and_intervals(cli, small_data, 
     assert len(accuracy) == 19 and accuracy[-1]["persons"] == "reaction"
     assert all(e["outside_unchanged"] for e in accuracy), "an edit changed frames outside its region"
     assert all(0.0 <= e["r_precision_top3"] <= 1.0 for e in accuracy)
+    assert all(e["action_gradings"] >= 0 and 0.0 <= e["action_rate"] <= 1.0 and 0.0 <= e["whole_action_rate"] <= 1.0
+               for e in accuracy)
+    assert "Action rate↑ (whole generation; persons)" in r.stdout
     assert len(report["sequences"]) == 1 and 0.0 <= report["sequences"][0]["r_precision_top3"] <= 1.0
     assert report["refine"] is True
     assert (tmp_path / "eval.md").read_text().startswith("Test split: ")

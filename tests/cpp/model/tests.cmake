@@ -10,5 +10,5 @@ add_executable(hitmm_model_tests
 )
 target_link_libraries(hitmm_model_tests PRIVATE hitmm_model GTest::gtest_main)
 target_compile_definitions(hitmm_model_tests PRIVATE HITMM_TEST_DATA_DIR="${HITMM_TEST_DATA_DIR}")
-target_precompile_headers(hitmm_model_tests PRIVATE <torch/torch.h> <gtest/gtest.h>)
+target_precompile_headers(hitmm_model_tests REUSE_FROM hitmm_text_tests)  # one torch PCH for the tests
 gtest_discover_tests(hitmm_model_tests DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "HITMM_NUM_THREADS=2")

@@ -10,5 +10,5 @@ add_executable(hitmm_sample_tests
   cpp/sample/test_compute_session.cpp
 )
 target_link_libraries(hitmm_sample_tests PRIVATE hitmm_sample GTest::gtest_main)
-target_precompile_headers(hitmm_sample_tests PRIVATE <torch/torch.h> <gtest/gtest.h>)
+target_precompile_headers(hitmm_sample_tests REUSE_FROM hitmm_text_tests)  # one torch PCH for the tests
 gtest_discover_tests(hitmm_sample_tests DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "HITMM_NUM_THREADS=2")

@@ -9,5 +9,5 @@ add_executable(hitmm_tokenizer_tests
 )
 target_link_libraries(hitmm_tokenizer_tests PRIVATE hitmm_tokenizer GTest::gtest_main)
 target_compile_definitions(hitmm_tokenizer_tests PRIVATE HITMM_TEST_DATA_DIR="${HITMM_TEST_DATA_DIR}")
-target_precompile_headers(hitmm_tokenizer_tests PRIVATE <torch/torch.h> <gtest/gtest.h>)
+target_precompile_headers(hitmm_tokenizer_tests REUSE_FROM hitmm_text_tests)  # one torch PCH for the tests
 gtest_discover_tests(hitmm_tokenizer_tests DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "HITMM_NUM_THREADS=2")
