@@ -19,14 +19,16 @@ done
 build=$(realpath -m "$build")
 command -v clang++ >/dev/null || { echo "sanitize.sh: clang++ is missing (scripts/setup.sh installs clang)" >&2; exit 2; }
 
-free_mb=$(df -Pm "$(dirname "$build")" | awk 'NR==2 {print $4}')
+mkdir -p "$build"
+free_mb() { df -Pm "$build" 2>/dev/null | awk 'NR==2 {print $4}' || true; }
+free_mb=$(free_mb)
 echo "== sanitizer tree $build ($free_mb MB free on its disk)"
 # Release at -O2; CMakeLists adds line tables (not full -g) under HITMM_SANITIZE.
 cmake -S "$here" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" \
   -DHITMM_SANITIZE=ON -DHITMM_BUILD_PYTHON=OFF > "$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake --build "$build" -j "$jobs" --target hitmm_motion_tests hitmm_text_tests fuzz_all \
-  || { echo "sanitize.sh: the build failed; $(df -Pm "$build" | awk 'NR==2 {print $4}') MB free on the disk of $build" >&2; exit 1; }
+  || { echo "sanitize.sh: the build failed; $(free_mb) MB free on the disk of $build" >&2; exit 1; }
 echo "== built: $(du -sm "$build" | cut -f1) MB in $build"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:alloc_dealloc_mismatch=0:abort_on_error=1}
