@@ -21,8 +21,7 @@ command -v clang++ >/dev/null || { echo "sanitize.sh: clang++ is missing (script
 
 mkdir -p "$build"
 free_mb() { df -Pm "$build" 2>/dev/null | awk 'NR==2 {print $4}' || true; }
-free_mb=$(free_mb)
-echo "== sanitizer tree $build ($free_mb MB free on its disk)"
+echo "== sanitizer tree $build ($(free_mb) MB free on its disk)"
 # Release at -O2; CMakeLists adds line tables (not full -g) under HITMM_SANITIZE.
 cmake -S "$here" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" \
   -DHITMM_SANITIZE=ON -DHITMM_BUILD_PYTHON=OFF > "$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }

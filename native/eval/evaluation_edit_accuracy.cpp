@@ -73,26 +73,30 @@ struct ContactCount {
   double rate() const { return clips > 0 ? static_cast<double>(happened) / static_cast<double>(clips) : 0.0; }
 };
 
-// The edited persons' defining actions of the new kind (both persons, or person 2 alone).
+// The defining actions of the new kind, counted per person; read for the edited persons (both,
+// or person 2 alone).
 struct ActionCount {
-  int64_t gradings = 0, happened = 0;
+  std::array<int64_t, 2> gradings{}, happened{};
   void add(const KindActionSpecs* specs, const at::Tensor& joints, EditPersons persons, double fps) {
     if (specs == nullptr) return;
     for (int person = persons == EditPersons::both ? 0 : 1; person < 2; ++person) {
       const auto& spec = (*specs)[static_cast<size_t>(person)];
       if (!spec) continue;
-      ++gradings;
-      happened += action_happens(joints, *spec, fps) ? 1 : 0;
+      ++gradings[person];
+      happened[person] += action_happens(joints, *spec, fps) ? 1 : 0;
     }
   }
-  double rate() const { return gradings > 0 ? static_cast<double>(happened) / static_cast<double>(gradings) : 0.0; }
+  int64_t graded(EditPersons persons) const { return gradings[1] + (persons == EditPersons::both ? gradings[0] : 0); }
+  double rate(EditPersons persons) const {
+    const int64_t n = graded(persons), done = happened[1] + (persons == EditPersons::both ? happened[0] : 0);
+    return n > 0 ? static_cast<double>(done) / static_cast<double>(n) : 0.0;
+  }
 };
 
 struct Whole {
   double top3 = 0.0;
   ContactCount contact;
-  ActionCount both, second;  // the actions of both persons / of person 2
-  const ActionCount& action(EditPersons persons) const { return persons == EditPersons::both ? both : second; }
+  ActionCount action;  // both persons graded, read for either kind of edit
 };
 
 // The new texts generated whole at `frames` frames.
@@ -111,8 +115,7 @@ Whole generate_whole(const Setup& s, const EvaluationOptions& o, const Plan& p, 
     const auto made = s.pipeline.generate(go).interactions.front();
     features.push_back(evaluator_features(made.joints, made.rotations));
     w.contact.add(s.spec(p.donors[c]), made.joints);
-    w.both.add(s.action(p.donors[c]), made.joints, EditPersons::both, s.pipeline.fps());
-    w.second.add(s.action(p.donors[c]), made.joints, EditPersons::second, s.pipeline.fps());
+    w.action.add(s.action(p.donors[c]), made.joints, EditPersons::both, s.pipeline.fps());
   }
   w.top3 = top3_of(text, features, s, o, rng);
   return w;
@@ -156,9 +159,9 @@ EditAccuracyRow edit_regions(const Setup& s, const EvaluationOptions& o, const P
   row.contact_clips = contact.clips;
   row.contact_rate = contact.rate();
   row.whole_contact_rate = whole.contact.rate();
-  row.action_gradings = action.gradings;
-  row.action_rate = action.rate();
-  row.whole_action_rate = whole.action(persons).rate();
+  row.action_gradings = action.graded(persons);
+  row.action_rate = action.rate(persons);
+  row.whole_action_rate = whole.action.rate(persons);
   row.seam_jerk_ratio = seams / static_cast<double>(std::max<size_t>(1, p.rows.size()));
   return row;
 }
@@ -205,9 +208,9 @@ EditAccuracyRow reactions(const Setup& s, const EvaluationOptions& o, const Plan
   row.contact_clips = made_contact.clips;
   row.contact_rate = made_contact.rate();
   row.whole_contact_rate = data_contact.rate();
-  row.action_gradings = made_action.gradings;
-  row.action_rate = made_action.rate();
-  row.whole_action_rate = data_action.rate();
+  row.action_gradings = made_action.graded(EditPersons::second);
+  row.action_rate = made_action.rate(EditPersons::second);
+  row.whole_action_rate = data_action.rate(EditPersons::second);
   row.pelvis_error_cm = 100.0 * quantile(pelvis, 0.5);
   row.seam_jerk_ratio = 1.0;
   return row;
