@@ -60,6 +60,14 @@ stage tmt tmt.ckpt --steps 8000 --batch 64 --lr 8e-4 --warmup 200 --crop-tokens 
 stage trt trt.ckpt --steps 4000 --batch 64 --lr 6e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 \
   --max-minutes "${HITMM_MIN_TRT:-50}"
 stage length length.ckpt --steps 1500 --batch 128 --lr 1e-3 --warmup 100 --max-minutes "${HITMM_MIN_LENGTH:-5}"
+# The evaluator that `hitmm eval` grades with (before the second schedule, so that the first
+# schedule's model can be graded while the second trains): its own seed and architecture (GRUs, not the
+# generator's transformer); its steps, seed and data are kept in the file's metadata.
+if [ ! -f "$run/evaluator.ckpt" ]; then
+  "$hitmm" train evaluator "${sets[@]}" --out "$run/evaluator.ckpt" --steps 1600 --batch 64 --lr 1e-3 \
+    --seed 7 --max-minutes "${HITMM_MIN_EVALUATOR:-15}"
+fi
+
 # Then a second TMT schedule from the first one's weights (--init), its text encoder kept
 # (--freeze-text) so the TRT and the estimators above stay valid for it.
 tuned=$work/model_tuned
@@ -70,13 +78,6 @@ if [ ! -f "$tuned/tmt.ckpt" ]; then
     --steps 5000 --batch 64 --lr 4e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 --region-masks 0.2 \
     --max-minutes "${HITMM_MIN_TMT_TUNE:-120}"
 fi
-# The evaluator that `hitmm eval` grades with: its own seed and architecture (GRUs, not the
-# generator's transformer); its steps, seed and data are kept in the file's metadata.
-if [ ! -f "$run/evaluator.ckpt" ]; then
-  "$hitmm" train evaluator "${sets[@]}" --out "$run/evaluator.ckpt" --steps 1600 --batch 64 --lr 1e-3 \
-    --seed 7 --max-minutes "${HITMM_MIN_EVALUATOR:-15}"
-fi
-
 mkdir -p "$here/models/default"
 for f in manifest.json tokenizer.ckpt text_encoder.pt tmt.ckpt trt.ckpt length.ckpt placement.ckpt recipe.json; do
   cp "$tuned/$f" "$here/models/default/$f"
