@@ -123,6 +123,7 @@ add_library(hitmm_eval STATIC
   eval/evaluation_sequences.cpp
   eval/evaluation_report.cpp
   eval/contact_benchmark.cpp
+  eval/modifier_benchmark.cpp
   eval/reconstruction_contacts.cpp
   eval/sequence_benchmark.cpp
   eval/generation_benchmark.cpp
@@ -139,6 +140,7 @@ add_executable(hitmm
   cli/train_command.cpp
   cli/bench_command.cpp
   cli/bench_refine.cpp
+  cli/bench_modifiers.cpp
   cli/bench_summary.cpp
   cli/generate_command.cpp
   cli/info_command.cpp

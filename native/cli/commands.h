@@ -24,8 +24,9 @@ void add_synth_command(CLI::App& app);
 void add_data_command(CLI::App& app);
 void add_train_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
-// hitmm bench refine (bench_refine.cpp), added by add_bench_command.
+// hitmm bench refine (bench_refine.cpp) and modifiers (bench_modifiers.cpp), added by add_bench_command.
 void add_bench_refine(CLI::App& bench);
+void add_bench_modifiers(CLI::App& bench);
 void add_generate_command(CLI::App& app);
 void add_edit_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
