@@ -69,13 +69,15 @@ if [ ! -f "$run/evaluator.ckpt" ]; then
 fi
 
 # Then a second TMT schedule from the first one's weights (--init), its text encoder kept
-# (--freeze-text) so the TRT and the estimators above stay valid for it.
+# (--freeze-text) so the TRT and the estimators above stay valid for it. Clips are mirrored only
+# when a caption names a side (--mirror sided, the default): the first schedule of the bundled model
+# was trained with every clip mirrored, and shook hands with the left hand as often as the right.
 tuned=$work/model_tuned
 if [ ! -f "$tuned/tmt.ckpt" ]; then
   mkdir -p "$tuned"
   for f in tokenizer.ckpt trt.ckpt length.ckpt placement.ckpt recipe.json; do cp "$run/$f" "$tuned/$f"; done
   on_ranks train tmt "${sets[@]}" --model "$tuned" --init "$run" --freeze-text --note "$note" --resume \
-    --steps 5000 --batch 64 --lr 4e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 --region-masks 0.2 \
+    --steps 3000 --batch 64 --lr 4e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 --region-masks 0.2 \
     --max-minutes "${HITMM_MIN_TMT_TUNE:-120}"
 fi
 mkdir -p "$here/models/default"

@@ -1,5 +1,6 @@
 // hitmm train <stage>: trains one stage of the model on InterHuman-format folders.
 #include <iostream>
+#include <map>
 
 #include "commands.h"
 #include "hitmm/eval/evaluator_trainer.h"
@@ -9,6 +10,14 @@
 namespace hitmm::cli {
 
 namespace {
+
+// --mirror all|sided|none (augment.h's MirrorPolicy; default sided).
+void add_mirror_option(CLI::App& cmd, MirrorPolicy& policy) {
+  cmd.add_option("--mirror", policy, "which clips are also trained mirrored: sided (those whose captions name a side), all, none")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, MirrorPolicy>{
+          {"all", MirrorPolicy::all}, {"sided", MirrorPolicy::sided}, {"none", MirrorPolicy::none}}))
+      ->default_str("sided");
+}
 
 // --rank, --world-size, --master-addr, --master-port, --dist-timeout; unset flags come from the
 // torchrun environment variables (RANK, WORLD_SIZE, MASTER_ADDR, MASTER_PORT).
@@ -102,6 +111,7 @@ void add_generator_stage(CLI::App& train, GeneratorStage stage, const std::strin
                     "share of samples masked only inside a time region, as edits are (0 to 1)")
         ->capture_default_str();
   }
+  add_mirror_option(*cmd, o->mirror);
   cmd->add_option("--note", o->recipe_note, "free text kept in the model's recipe");
   cmd->add_flag("--resume", o->resume, "continue from <model>/<stage>.state when it exists");
   cmd->add_flag("--quiet", o->quiet, "no progress bar");
@@ -131,6 +141,7 @@ void add_evaluator(CLI::App& train) {
   cmd->add_option("--seed", o->seed, "seed of the weights and the data order")->capture_default_str();
   cmd->add_option("--width", o->config.width, "GRU and convolution width")->capture_default_str();
   cmd->add_option("--max-minutes", o->max_minutes, "stop (and save) after this wall time");
+  add_mirror_option(*cmd, o->mirror);
   cmd->add_flag("--quiet", o->quiet, "no progress lines");
   cmd->callback([o] {
     run_guarded("train evaluator", [&] {

@@ -79,7 +79,7 @@ PairSample make_pair_sample(const ClipData& clip, std::mt19937_64& rng, const Au
   s.start = std::uniform_int_distribution<int64_t>(0, T - L)(rng);
   auto joints = clip.joints.slice(1, s.start, s.start + L);        // [2, L, 22, 3]
   auto rotations = clip.rotations.slice(1, s.start, s.start + L);  // [2, L, 22, 4]
-  s.mirrored = std::bernoulli_distribution(options.mirror_probability)(rng);
+  s.mirrored = std::bernoulli_distribution(options.mirror_probability)(rng) && mirrors_clip(options.mirror, clip.captions);
   s.swapped = std::bernoulli_distribution(options.swap_probability)(rng);
   const size_t pick = std::uniform_int_distribution<size_t>(0, clip.captions.size() - 1)(rng);
   s.caption = clip.captions[pick];
@@ -95,6 +95,24 @@ PairSample make_pair_sample(const ClipData& clip, std::mt19937_64& rng, const Au
   auto pair = encode_pair(joints, rotations);
   s.features = at::stack({pair.person1, pair.person2});  // [2, L-1, 262]
   return s;
+}
+
+MirrorPolicy parse_mirror_policy(const std::string& text) {
+  if (text == "all") return MirrorPolicy::all;
+  if (text == "sided") return MirrorPolicy::sided;
+  if (text == "none") return MirrorPolicy::none;
+  throw InvalidArgument("mirror = \"" + text + "\": allowed are all, sided, none");
+}
+
+const char* mirror_policy_name(MirrorPolicy policy) {
+  return policy == MirrorPolicy::all ? "all" : policy == MirrorPolicy::sided ? "sided" : "none";
+}
+
+bool mirrors_clip(MirrorPolicy policy, const std::vector<std::string>& captions) {
+  if (policy != MirrorPolicy::sided) return policy == MirrorPolicy::all;
+  for (const auto& c : captions)
+    if (mirror_caption(c) != c) return true;
+  return false;
 }
 
 }  // namespace hitmm

@@ -96,7 +96,7 @@ EvaluatorTrainResult train_evaluator(const EvaluatorTrainOptions& options) {
   for (const auto& clip : train.clips()) {
     for (const auto& c : clip.captions) {
       all_captions.push_back(c);
-      all_captions.push_back(mirror_caption(c));
+      if (mirrors_clip(options.mirror, clip.captions)) all_captions.push_back(mirror_caption(c));
     }
     plain.push_back(evaluator_features(clip.joints.slice(1, 0, options.max_frames),
                                        clip.rotations.slice(1, 0, options.max_frames)));
@@ -112,6 +112,7 @@ EvaluatorTrainResult train_evaluator(const EvaluatorTrainOptions& options) {
   AugmentOptions augment;
   augment.max_frames = options.max_frames;
   augment.swap_probability = 0.0;               // the captions name who is first
+  augment.mirror = options.mirror;
   std::vector<size_t> order(train.size());
   std::iota(order.begin(), order.end(), 0);
   size_t cursor = order.size();
@@ -119,7 +120,8 @@ EvaluatorTrainResult train_evaluator(const EvaluatorTrainOptions& options) {
   const int64_t batch = std::min<int64_t>(options.batch_size, static_cast<int64_t>(train.size()));
   auto save = [&](int64_t steps_done, double) {
     nlohmann::json meta{{"steps", steps_done}, {"seed", options.seed}, {"batch_size", batch}, {"lr", options.lr},
-                        {"training_clips", train.size()}, {"data", options.data}};
+                        {"training_clips", train.size()}, {"data", options.data},
+                        {"mirror", mirror_policy_name(options.mirror)}};
     evaluator->eval();
     save_evaluator(options.out, evaluator, meta.dump());
     evaluator->train();

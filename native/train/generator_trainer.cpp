@@ -288,6 +288,8 @@ Json run_identity(const GeneratorTrainOptions& o) {
   if (!o.init_from.empty()) id["init_from"] = o.init_from;
   if (o.freeze_text) id["freeze_text"] = true;
   if (o.region_masks > 0) id["region_masks"] = o.region_masks;
+  // Runs from before the policy mirrored every clip; their identity has no field.
+  if (o.mirror != MirrorPolicy::all) id["mirror"] = mirror_policy_name(o.mirror);
   return id;
 }
 
@@ -378,7 +380,7 @@ GeneratorTrainResult train_generator_stage(const GeneratorTrainOptions& o) {
   auto tokenizer = load_tokenizer(tokenizer_path);
   const int64_t ds = tokenizer.model->downsampling();
   InterHumanDataset train = load_training_data(o.data, "train");
-  const TokenDataset tokens = TokenDataset::encode(train, tokenizer.model, tokenizer.normalizer, o.max_frames);
+  const TokenDataset tokens = TokenDataset::encode(train, tokenizer.model, tokenizer.normalizer, o.max_frames, o.mirror);
 
   torch::manual_seed(o.seed);
   Stage stage;

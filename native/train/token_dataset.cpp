@@ -43,13 +43,14 @@ TokenClip encode_clip(const at::Tensor& joints, const at::Tensor& rotations, std
 }  // namespace
 
 TokenDataset TokenDataset::encode(const InterHumanDataset& data, RvqVae& tokenizer,
-                                  const Normalizer& normalizer, int64_t max_frames) {
+                                  const Normalizer& normalizer, int64_t max_frames, MirrorPolicy mirror) {
   c10::InferenceMode guard;
   TokenDataset out;
   for (const auto& clip : data.clips()) {
     const int64_t T = std::min(clip.n_frames(), max_frames);
     auto joints = clip.joints.narrow(1, 0, T), rotations = clip.rotations.narrow(1, 0, T);
     out.clips_.push_back(encode_clip(joints, rotations, clip.captions, tokenizer, normalizer));
+    if (!mirrors_clip(mirror, clip.captions)) continue;
     std::vector<std::string> mirrored;
     for (const auto& c : clip.captions) mirrored.push_back(mirror_caption(c));
     out.clips_.push_back(encode_clip(mirror_joints(joints), mirror_rotations(rotations), mirrored,

@@ -15,6 +15,7 @@
 #include "hitmm/motion/features.h"
 #include "hitmm/motion/interaction.h"
 #include "hitmm/motion/npy.h"
+#include "../test_errors.h"
 #include "../test_support.h"
 
 namespace hitmm {
@@ -167,6 +168,17 @@ TEST(Augment, MirrorCaptionSwapsWords) {
   EXPECT_EQ(mirror_caption("right-handed; counter-clockwise; leftover"),
             "left-handed; clockwise; leftover");
   EXPECT_EQ(mirror_caption("a counter-attack"), "a counter-attack");
+}
+
+TEST(Augment, TheMirrorPolicyMirrorsOnlyClipsWhoseCaptionsNameASide) {
+  const std::vector<std::string> unsided{"two people shake hands", "they greet each other"};
+  const std::vector<std::string> sided{"two people shake hands", "they shake with the left hand"};
+  EXPECT_FALSE(mirrors_clip(MirrorPolicy::sided, unsided));
+  EXPECT_TRUE(mirrors_clip(MirrorPolicy::sided, sided));
+  EXPECT_TRUE(mirrors_clip(MirrorPolicy::all, unsided));
+  EXPECT_FALSE(mirrors_clip(MirrorPolicy::none, sided));
+  for (const char* name : {"all", "sided", "none"}) EXPECT_STREQ(mirror_policy_name(parse_mirror_policy(name)), name);
+  test::expect_error<InvalidArgument>([] { parse_mirror_policy("some"); }, {"mirror", "all, sided, none"});
 }
 
 TEST(Augment, MirrorAndSwapAreExact) {

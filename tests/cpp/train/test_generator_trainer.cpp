@@ -9,6 +9,7 @@
 
 #include "hitmm/model/stage_files.h"
 #include "hitmm/core/atomic_file.h"
+#include "hitmm/data/interhuman_files.h"
 #include "hitmm/core/file_limits.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/sample/model_dir.h"
@@ -17,6 +18,8 @@
 #include "hitmm/text/builtin_text_encoder.h"
 #include "hitmm/tokenizer/tokenizer_checkpoint.h"
 #include "hitmm/train/generator_trainer.h"
+#include "hitmm/train/token_dataset.h"
+#include "hitmm/train/train_data.h"
 #include "hitmm/train/training_state.h"
 #include "train_test_support.h"
 
@@ -108,6 +111,28 @@ TEST(GeneratorTrainer, TheWallTimeAndItsBudgetSpanResumedRuns) {
   EXPECT_GT(done.seconds, spent);
   const auto recipe = nlohmann::json::parse(read_file((fs::path(dir) / "recipe.json").string(), hitmm::file_limits::checkpoint));
   EXPECT_DOUBLE_EQ(recipe.at("tmt").at("seconds").get<double>(), done.seconds);
+}
+
+TEST(TokenDataset, MirroredCopiesFollowTheMirrorPolicy) {
+  auto tokenizer = load_tokenizer((fs::path(test::tokenizer_only_model("mirror_policy")) / "tokenizer.ckpt").string());
+  const auto data = load_training_data({test::tiny_dataset()}, "train");  // 5 clips, no side named
+  auto count = [&](MirrorPolicy p) {
+    return TokenDataset::encode(data, tokenizer.model, tokenizer.normalizer, 301, p).size();
+  };
+  EXPECT_EQ(count(MirrorPolicy::all), 10u);
+  EXPECT_EQ(count(MirrorPolicy::sided), 5u);
+  EXPECT_EQ(count(MirrorPolicy::none), 5u);
+  const fs::path root = fs::path(::testing::TempDir()) / ("train_sided_" + std::to_string(::getpid()));
+  const char* captions[] = {"two people wave with the left hand", "two people wave"};
+  for (int i = 0; i < 2; ++i) {
+    write_interhuman_clip(root.string(), std::to_string(i), Interaction::from_joints(test::smooth_pair(70, 40 + i)),
+                          {captions[i]});
+  }
+  write_file_atomic((root / "train.txt").string(), "0\n1\n");
+  const auto sided = load_training_data({root.string()}, "train");
+  const auto with_side = TokenDataset::encode(sided, tokenizer.model, tokenizer.normalizer, 301, MirrorPolicy::sided);
+  ASSERT_EQ(with_side.size(), 3u);
+  EXPECT_EQ(with_side.clip(1).captions.front(), "two people wave with the right hand");
 }
 
 TEST(GeneratorTrainer, ResumingWithOtherOptionsOrWithoutATokenizerIsRefused) {

@@ -3,6 +3,7 @@
 #pragma once
 #include <random>
 #include <string>
+#include <vector>
 
 #include <ATen/core/Tensor.h>
 
@@ -10,10 +11,22 @@
 
 namespace hitmm {
 
+// Which clips training also sees mirrored. A caption that names no side keeps
+// its words when mirrored, so mirroring a clip of a handed action ("two people shake hands", right
+// hands) would teach that the text means either hand: `sided` mirrors only clips one of whose
+// captions names a side (the swap keeps them true), `all` every clip, `none` no clip.
+enum class MirrorPolicy { all, sided, none };
+// "all" | "sided" | "none" (InvalidArgument naming "mirror" otherwise).
+MirrorPolicy parse_mirror_policy(const std::string& text);
+const char* mirror_policy_name(MirrorPolicy policy);
+// Whether a clip with these captions is mirrored under `policy`.
+bool mirrors_clip(MirrorPolicy policy, const std::vector<std::string>& captions);
+
 struct AugmentOptions {
   int64_t max_frames = 300;   // longer clips are cropped at a random start to this many frames
   double swap_probability = 0.5;
   double mirror_probability = 0.5;
+  MirrorPolicy mirror = MirrorPolicy::all;  // clips the policy leaves unmirrored never are
 };
 
 struct PairSample {

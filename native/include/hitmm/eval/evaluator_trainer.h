@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "hitmm/data/augment.h"
 #include "hitmm/eval/evaluator.h"
 
 namespace hitmm {
@@ -27,6 +28,7 @@ struct EvaluatorTrainOptions {
   int64_t save_every = 1000;
   int64_t max_frames = 300;
   uint64_t seed = 7;
+  MirrorPolicy mirror = MirrorPolicy::sided;  // which clips are also trained mirrored (augment.h)
   bool quiet = false;             // no progress lines on stderr
 
   void validate() const;          // InvalidArgument naming the field

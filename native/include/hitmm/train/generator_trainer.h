@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "hitmm/data/augment.h"
 #include "hitmm/train/distributed.h"
 
 namespace hitmm {
@@ -49,6 +50,7 @@ struct GeneratorTrainOptions {
   int64_t crop_tokens = 40;         // tmt / trt: random windows of at most this many tokens per person
   double region_masks = 0.0;        // tmt: share of samples masked only inside a time region, as
                                     // editing masks them (masking.h region_prob)
+  MirrorPolicy mirror = MirrorPolicy::sided;  // which clips are also trained mirrored (augment.h)
   std::string recipe_note;          // free text kept in the manifest's recipe
   std::string text_config;          // tmt: a TextEncoderConfig JSON file (empty: the default sizes)
   std::string init_from;            // a model folder whose files of this stage are the starting

@@ -1,5 +1,6 @@
 // Token dumps for the transformers' training: every clip encoded once by the trained tokenizer,
-// as it is and mirrored (left/right, with the caption's words swapped).
+// as it is and, as the mirror policy says (augment.h), mirrored (left/right, with the captions'
+// words swapped).
 //
 //   clip joints [2, T, 22, 3] -> features [2, T-1, 262] (person 1's frame) -> tokens [2, n, Q]
 //   + each person's first frame as decoded from its tokens (normalised root-relative) [2, 262]
@@ -13,6 +14,7 @@
 
 #include <ATen/core/Tensor.h>
 
+#include "hitmm/data/augment.h"
 #include "hitmm/data/interhuman_dataset.h"
 #include "hitmm/motion/normalizer.h"
 #include "hitmm/tokenizer/rvq_vae.h"
@@ -39,8 +41,9 @@ class TokenDataset {
  public:
   // Clips longer than max_frames are cut to their first max_frames frames.
   static TokenDataset encode(const InterHumanDataset& data, RvqVae& tokenizer,
-                             const Normalizer& normalizer, int64_t max_frames);
-  size_t size() const { return clips_.size(); }  // 2 x the clips (plain and mirrored)
+                             const Normalizer& normalizer, int64_t max_frames,
+                             MirrorPolicy mirror = MirrorPolicy::sided);
+  size_t size() const { return clips_.size(); }  // the clips, plus the mirrored ones
   const TokenClip& clip(size_t i) const { return clips_.at(i); }
   std::vector<std::string> all_captions() const;
 
