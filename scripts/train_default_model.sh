@@ -71,7 +71,7 @@ fi
 # Then a second TMT schedule from the first one's weights (--init), its text encoder kept
 # (--freeze-text) so the TRT and the estimators above stay valid for it. Clips are mirrored only
 # when a caption names a side (--mirror sided, the default): the first schedule of the bundled model
-# was trained with every clip mirrored, and shook hands with the left hand as often as the right.
+# was trained with every clip mirrored, and raised the left hands for a handshake (6 of 6 seeds at 6 s).
 tuned=$work/model_tuned
 if [ ! -f "$tuned/tmt.ckpt" ]; then
   mkdir -p "$tuned"
