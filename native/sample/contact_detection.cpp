@@ -128,6 +128,7 @@ void RefineOptions::validate(int64_t n_frames) const {
   if (!(max_root_shift_m >= 0 && max_root_shift_m <= 1)) bad("max_root_shift_m must be in [0, 1] m");
   if (!(trunk_clearance_m >= 0 && trunk_clearance_m <= 1)) bad("trunk_clearance_m must be in [0, 1] m");
   if (foot_release_frames < 0 || foot_release_frames > 100) bad("foot_release_frames must be in [0, 100]");
+  if (!(max_foot_drift_m >= 0 && max_foot_drift_m <= 1)) bad("max_foot_drift_m must be in [0, 1] m");
   if (border_frames < 0 || border_frames > 100) bad("border_frames must be in [0, 100]");
   const int64_t stop = end < 0 ? n_frames : end;
   if (first < 0 || stop > n_frames || first >= stop) {

@@ -187,8 +187,9 @@ int64_t push_trunks_apart(Body* body[2], const std::vector<double>& env, const R
 }
 
 // Foot lock of one person: while a foot joint's flag is set (a flag covers the step from its frame
-// to the next), the joint stays where it was at the run's first frame; after the run the offset
-// fades out over foot_release_frames. Leg IK reaches the locked ankle; the ankle turns toward a
+// to the next), the joint stays where it was at the run's first frame, or at most
+// max_foot_drift_m from where the motion puts it; after the run the offset fades out over
+// foot_release_frames. Leg IK reaches the locked ankle; the ankle turns toward a
 // locked foot. Returns the frames on which a lock acted.
 int64_t lock_feet(Body& b, const at::Tensor& contacts, const std::vector<double>& env, const RefineOptions& o) {
   const int64_t T = b.n_frames();
@@ -206,6 +207,11 @@ int64_t lock_feet(Body& b, const at::Tensor& contacts, const std::vector<double>
       if (on[t]) {
         if (t == 0 || !on[t - 1]) lock = b.pos(t, f.joint) + previous;  // from where the refined joint is
         off = lock - b.pos(t, f.joint);
+        const double drift = refine::norm(off);
+        if (drift > o.max_foot_drift_m) {  // the foot moves on: drag the anchor along
+          off = off * (o.max_foot_drift_m / drift);
+          lock = b.pos(t, f.joint) + off;
+        }
         held = off;
         released = t;
       } else if (released >= 0) {

@@ -66,21 +66,40 @@ void Body::swing(int64_t t, int j, int c, V3 dir) {
   changed_[t] = 1;
 }
 
+void Body::turn(int64_t t, int j, Quat q) {
+  const V3 origin = pos(t, j);
+  const uint32_t moved = kBelow[j] | (1u << j);
+  for (int k = 0; k < kJoints; ++k) {
+    if (!(moved >> k & 1u)) continue;
+    const int64_t i = t * kJoints + k;
+    if (k != j) pos_[i] = origin + rotate(q, pos_[i] - origin);
+    global_[i] = normalized(q * global_[i]);
+  }
+  turned_[t] |= moved;
+  changed_[t] = 1;
+}
+
 void Body::reach(int64_t t, int root, int mid, int end, V3 target, V3 pole) {
   const V3 r = pos(t, root), m = pos(t, mid), e = pos(t, end);
   const double l1 = norm(m - r), l2 = norm(e - m);
   if (l1 < 1e-9 || l2 < 1e-9) return;
-  const V3 axis = unit_or(target - r, unit_or(e - r, V3{0, -1, 0}));
   const double d = std::clamp(norm(target - r), std::abs(l1 - l2) * (1 + 1e-6) + 1e-9, (l1 + l2) * (1 - 1e-6));
-  const double a = (l1 * l1 - l2 * l2 + d * d) / (2 * d);  // along the axis to the mid joint's foot
-  const double h = std::sqrt(std::max(0.0, l1 * l1 - a * a));
-  V3 side = (m - r) - axis * dot(m - r, axis);
-  if (norm(side) < 1e-4 * l1) side = pole - axis * dot(pole, axis);
-  side = unit_or(side, unit_or(cross(axis, V3{1, 0, 0}), V3{0, 0, 1}));
-  const V3 new_mid = r + axis * a + side * h;
-  const V3 new_end = r + axis * d;
-  swing(t, root, mid, new_mid - r);
-  swing(t, mid, end, new_end - new_mid);
+  // The hinge: the normal of the limb's plane as its rotations give it (forward kinematics of the
+  // rest bones: the joint positions of a generated motion need not lie in that plane), else of the
+  // positions' plane, else of the plane through the pole when the limb is straight.
+  V3 hinge = cross(rotate(global(t, root), offsets_[mid]), rotate(global(t, mid), offsets_[end]));
+  if (norm(hinge) < 1e-4 * norm(offsets_[mid]) * norm(offsets_[end])) hinge = cross(m - r, e - m);
+  if (norm(hinge) < 1e-4 * l1 * l2) hinge = cross(m - r, pole);
+  hinge = unit_or(hinge, unit_or(cross(m - r, V3{1, 0, 0}), V3{0, 0, 1}));
+  // Bend: the interior angle at mid that puts end at distance d from root; of the two turns by
+  // the angle's change about the hinge, the one that does.
+  const double now = std::acos(std::clamp(dot(r - m, e - m) / (l1 * l2), -1.0, 1.0));
+  const double want = std::acos(std::clamp((l1 * l1 + l2 * l2 - d * d) / (2 * l1 * l2), -1.0, 1.0));
+  const Quat open = axis_angle(hinge, want - now), close = axis_angle(hinge, now - want);
+  const auto gap = [&](Quat q) { return std::abs(norm(m + rotate(q, e - m) - r) - d); };
+  turn(t, mid, gap(open) <= gap(close) ? open : close);
+  // Aim: the root turns the bent limb onto the target.
+  turn(t, root, between(pos(t, end) - r, target - r));
 }
 
 void Body::aim(int64_t t, int j, int c, V3 target) {

@@ -31,8 +31,9 @@ class Body {
   // Moves every joint of frame t by d.
   void shift(int64_t t, V3 d);
   // Two-bone IK: moves joint `end` of the chain root -> mid -> end (mid the child of root, end the
-  // child of mid) to the reachable point nearest target, the bend on the side of the current mid
-  // joint (or `pole` when the limb is straight); everything below `end` follows rigidly.
+  // child of mid) to the reachable point nearest target; everything below `end` follows rigidly.
+  // The mid joint (knee, elbow) bends only about its hinge, the normal of the limb's plane (the
+  // plane through `pole` when the limb is straight), so a hinge stays a hinge; the root turns.
   void reach(int64_t t, int root, int mid, int end, V3 target, V3 pole);
   // Turns joint j so that its child c points at target (c keeps its distance from j).
   void aim(int64_t t, int j, int c, V3 target);
@@ -46,6 +47,9 @@ class Body {
   // is to direction `dir` from j; the global rotations by the swing that aligns the rest bone
   // (offset of c under j's rotation) with dir, so forward kinematics gives the new joints.
   void swing(int64_t t, int j, int c, V3 dir);
+  // Turns joint j and everything below it by the world rotation q about j (positions and global
+  // rotations alike).
+  void turn(int64_t t, int j, Quat q);
 
   int64_t T_;
   std::vector<V3> pos_;         // [T * 22]

@@ -56,6 +56,12 @@ inline Quat between(V3 a, V3 b) {
   return normalized({1.0 + c, axis.x, axis.y, axis.z});
 }
 
+// The rotation by `angle` radians about the unit vector `axis`.
+inline Quat axis_angle(V3 axis, double angle) {
+  const double s = std::sin(0.5 * angle);
+  return {std::cos(0.5 * angle), axis.x * s, axis.y * s, axis.z * s};
+}
+
 // 0 at x <= 0, 1 at x >= 1, smoothstep in between.
 inline double smoothstep(double x) {
   x = std::clamp(x, 0.0, 1.0);

@@ -167,9 +167,30 @@ TEST(ContactRefinement, APlantedFootStaysWithinAMillimetreWhileFlagged) {
   EXPECT_TRUE(y.joints[1].equal(x.joints[1]));
   EXPECT_LT((bones(y.joints) - bones(x.joints)).abs().max().item<double>(), 1e-5);
   expect_consistent_rotations(y);
+  // The knee bends only about its hinge (x), though the foot is held sideways of the leg's plane:
+  // a knee turned about another axis is what a rig shows as a knee bending sideways.
+  const auto knee = y.rotations[0].select(1, l_knee);  // [T, 4]
+  EXPECT_LT(knee.slice(1, 2, 4).abs().max().item<double>(), 1e-4);
+  EXPECT_GT((knee - x.rotations[0].select(1, l_knee)).abs().max().item<double>(), 1e-3);  // it did bend
   // The release after the run is smooth: no step of the foot larger than 2 cm.
   auto step = (y.joints[0].slice(0, 1) - y.joints[0].slice(0, 0, -1)).select(1, l_ankle).norm(2, -1);
   EXPECT_LT(step.max().item<double>(), 0.02);
+}
+
+TEST(ContactRefinement, AFootWhoseFlagStaysOnThroughAStepIsHeldOnlyAsFarAsTheDriftLimit) {
+  Track a = standing(0, false, 0, 0, 0, 0.5), b = standing(0, false, 0, 2.0, 0);
+  for (int64_t t = 0; t < kFrames; ++t) a.root[t][2] = 0.01f * static_cast<float>(t);  // 1 cm/frame forward
+  auto x = pair(a, b);
+  x.contacts[0].slice(0, 10, 41).select(1, 0).fill_(1);  // l_ankle flagged while it moves 30 cm
+  RefineOptions o;
+  const auto y = refine_contacts(x, o);
+  double held = 0;
+  for (int64_t t = 10; t <= 41; ++t) {
+    held = std::max(held, (y.joints[0][t][l_ankle] - x.joints[0][t][l_ankle]).norm().item<double>());
+  }
+  EXPECT_LE(held, o.max_foot_drift_m + 1e-3);
+  EXPECT_GE(held, o.max_foot_drift_m - 0.01);  // held until the limit, then dragged along
+  expect_consistent_rotations(y);
 }
 
 double closest_trunks(const Interaction& x, int64_t t) {

@@ -39,6 +39,9 @@ struct RefineOptions {
   double max_root_shift_m = 0.10;   // per person, toward the other, for a contact
   double trunk_clearance_m = 0.20;  // trunk joints of the two persons are kept this far apart
   int64_t foot_release_frames = 6;  // a locked foot returns to its motion over these frames
+  double max_foot_drift_m = 0.15;   // a locked foot is held at most this far from where the motion
+                                    // puts it (the anchor is dragged beyond): the lock removes
+                                    // sliding, not a step whose flag stayed on
   int64_t first = 0;                // frames that may change: [first, end); end -1 = all
   int64_t end = -1;
   int64_t border_frames = 8;        // inside an interior border of [first, end), changes fade in
