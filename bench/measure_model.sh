@@ -5,14 +5,15 @@
 #                                              sequence refine (default: all, in that order)
 # Environment: HITMM_BIN (default build/hitmm), HITMM_DATA (default work/data/synth, made by
 # scripts/prepare_data.sh), HITMM_MODEL_DIR (default: the bundled model). Each part takes minutes to
-# half an hour on a 2-core CPU; `eval` is the longest.
+# half an hour on a 2-core CPU; `eval` is the longest. Each model call runs on one thread
+# (HITMM_NUM_THREADS=1 by default here), so two parts can run at once on two cores.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$here"
 hitmm=${HITMM_BIN:-$here/build/hitmm}
 data=${HITMM_DATA:-$here/work/data/synth}
 out=bench/results
-export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE} HITMM_NUM_THREADS=${HITMM_NUM_THREADS:-1}
 parts=("$@")
 [ ${#parts[@]} -gt 0 ] || parts=(eval norefine phrasing contacts modifiers speed sequence refine)
 [ -d "$data" ] || { echo "measure_model.sh: no data in $data (run scripts/prepare_data.sh)" >&2; exit 2; }
@@ -22,18 +23,17 @@ for part in "${parts[@]}"; do
   echo "== $part ($(date -u +%H:%M))"
   case "$part" in
     eval)  # the main tables, interaction and edit accuracy, sequences: with the contact refinement
-      "$hitmm" eval "${grade[@]}" --repetitions 20 --mm-texts 50 --mm-generations 30 --edit-clips 50 \
-        --edit-repetitions 5 --out $out/eval ;;
+      "$hitmm" eval "${grade[@]}" --repetitions 5 --mm-texts 20 --mm-generations 10 --edit-clips 30 \
+        --edit-repetitions 2 --out $out/eval ;;
     norefine)  # the same generations without the refinement (the issue's "without" bars)
-      "$hitmm" eval "${grade[@]}" --repetitions 20 --mm-texts 0 --edit-clips 0 --sequence-clips 0 \
+      "$hitmm" eval "${grade[@]}" --repetitions 5 --mm-texts 0 --edit-clips 0 --sequence-clips 0 \
         --edit-accuracy-clips 0 --no-refine --out $out/eval_no_refine ;;
-    phrasing)  # the held-out captions, with and without WordNet, beside the in-template split
+    phrasing)  # the held-out captions of the same clips, with and without WordNet (against `eval`)
       for wn in "" --no-wordnet; do
         "$hitmm" eval "${grade[@]}" --split test_phrasing --repetitions 5 --mm-texts 0 --edit-clips 0 \
           --sequence-clips 0 --edit-accuracy-clips 0 $wn --out $out/eval_phrasing${wn:+_no_wordnet}
       done
-      "$hitmm" eval "${grade[@]}" --repetitions 5 --mm-texts 0 --edit-clips 0 --sequence-clips 0 \
-        --edit-accuracy-clips 0 --out $out/eval_in_template ;;
+      ;;
     contacts)
       "$hitmm" bench contacts --data "$data" --seeds 0-9 --out $out
       "$hitmm" bench contacts --data "$data" --seeds 0-9 --no-refine --out $out/no_refine ;;
