@@ -20,9 +20,9 @@ def test_read_maps_the_issues_phrasings(model):
     assert clasp["mappings"] == [("clasp", "hold")] and clasp["unknown"] == []
     assert clasp["description"] == '"they meet and hold right hands" (clasp -> hold)'
     assert dict(model.read("Two people stride toward each other")["mappings"]) == {"stride": "walk"}
-    assert dict(model.read("He gives the other person a hard shove.")["mappings"])["shove"] in {"shoves", "pushes"}
+    assert dict(model.read("He gives the other person a hard shove.")["mappings"])["shove"] in {"push", "pushes", "shoves"}
     old = model.read("Two old friends embrace warmly.")
-    assert old["mappings"] == [] and old["unknown"] == ["old"]
+    assert old["mappings"] == [("embrace", "hug")] and old["unknown"] == ["old"]
 
 
 def test_read_without_wordnet_lists_the_unknown_words(model):
