@@ -65,7 +65,7 @@ stage length length.ckpt --steps 1500 --batch 128 --lr 1e-3 --warmup 100 --max-m
 # generator's transformer); its steps, seed and data are kept in the file's metadata.
 if [ ! -f "$run/evaluator.ckpt" ]; then
   "$hitmm" train evaluator "${sets[@]}" --out "$run/evaluator.ckpt" --steps 1600 --batch 64 --lr 1e-3 \
-    --seed 7 --max-minutes "${HITMM_MIN_EVALUATOR:-15}"
+    --seed 7 --max-minutes "${HITMM_MIN_EVALUATOR:-20}"
 fi
 
 # Then a second TMT schedule from the first one's weights (--init), its text encoder kept
