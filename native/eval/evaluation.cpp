@@ -99,7 +99,7 @@ Setup set_up(const EvaluationOptions& o, const Say& say) {
   std::map<std::string, DataKinds> kinds_of_root;
   for (const auto& root : o.data) kinds_of_root[root] = read_data_kinds(root);
   for (size_t i : s.usable) {
-    captions.push_back(s.clips.captions[i]);
+    captions.push_back(s.clips.grading_captions[i]);
     gt_features.push_back(s.clips.features[i]);
     s.kinds.push_back(kinds_of_root.at(s.clips.roots[i]).kind(s.clips.ids[i]));
   }

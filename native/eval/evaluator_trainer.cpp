@@ -3,12 +3,14 @@
 #include <torch/torch.h>
 
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
 
 #include "hitmm/data/augment.h"
 #include "hitmm/data/interhuman_dataset.h"
+#include "hitmm/data/interhuman_files.h"
 #include "hitmm/eval/metrics.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/train/train_data.h"
@@ -76,6 +78,9 @@ EvalClips load_eval_clips(const std::vector<std::string>& roots, const std::stri
       clips.ids.push_back(clip.id);
       clips.roots.push_back(root);
       clips.captions.push_back(clip.captions.front());
+      clips.grading_captions.push_back(
+          split == "test_phrasing" ? read_captions((std::filesystem::path(root) / "annots" / (clip.id + ".txt")).string()).front()
+                                   : clip.captions.front());
       clips.frames.push_back(t);
       clips.features.push_back(evaluator_features(joints, rotations));
       clips.joints.push_back(joints);

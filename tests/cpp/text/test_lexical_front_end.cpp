@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <nlohmann/json.hpp>
 #include <set>
 
 #include "hitmm/core/errors.h"
@@ -20,20 +19,6 @@ const Vocabulary& bundled_vocabulary() {
   static const Vocabulary v =
       BuiltinTextEncoder::load(std::string(HITMM_DEFAULT_MODEL_DIR) + "/text_encoder.pt").vocabulary();
   return v;
-}
-
-// The bundled vocabulary without some of its words (as a model that never saw them).
-Vocabulary without(const std::vector<std::string>& dropped) {
-  auto j = nlohmann::json::parse(bundled_vocabulary().to_json());
-  nlohmann::json words = nlohmann::json::array(), counts = nlohmann::json::array();
-  for (std::size_t i = 0; i < j["words"].size(); ++i) {
-    if (std::find(dropped.begin(), dropped.end(), j["words"][i].get<std::string>()) != dropped.end()) continue;
-    words.push_back(j["words"][i]);
-    counts.push_back(j["counts"][i]);
-  }
-  j["words"] = words;
-  j["counts"] = counts;
-  return Vocabulary::from_json(j.dump(), "test vocabulary");
 }
 
 std::shared_ptr<const WordNet> wordnet() { return shared_wordnet(default_wordnet_dir()); }
@@ -56,8 +41,8 @@ bool listed_unknown(const PromptReading& r, const std::string& word) {
 
 TEST(LexicalFrontEnd, TheBundledVocabularyLacksTheIssuesWords) {
   const auto& v = bundled_vocabulary();
-  for (const char* word : {"clasp", "shove", "stride", "push"}) EXPECT_FALSE(v.contains(word)) << word;
-  for (const char* word : {"hold", "shake", "pushes", "walk", "hug"}) EXPECT_TRUE(v.contains(word)) << word;
+  for (const char* word : {"clasp", "shove", "stride", "embrace"}) EXPECT_FALSE(v.contains(word)) << word;
+  for (const char* word : {"hold", "shake", "push", "walk", "hug"}) EXPECT_TRUE(v.contains(word)) << word;
 }
 
 TEST(LexicalFrontEnd, ClaspRightHandsReadsAsAHandshakeWord) {
@@ -71,7 +56,7 @@ TEST(LexicalFrontEnd, ClaspRightHandsReadsAsAHandshakeWord) {
 
 TEST(LexicalFrontEnd, ShoveReadsAsAPushWord) {
   auto r = bundled().read("He gives the other person a hard shove.");
-  const std::set<std::string> push = {"pushes", "shoves"};  // the push kind's captions say both
+  const std::set<std::string> push = {"push", "pushes", "shoves"};  // the push kind's captions say all
   EXPECT_TRUE(push.count(mapped(r, "shove"))) << r.describe();
   auto nudge = bundled().read("she nudges him");
   EXPECT_EQ(mapped(nudge, "nudges"), "pushes") << nudge.describe();
@@ -85,11 +70,10 @@ TEST(LexicalFrontEnd, StrideReadsAsWalk) {
 }
 
 TEST(LexicalFrontEnd, EmbraceReadsAsHugWhenTheModelLacksIt) {
-  EXPECT_TRUE(bundled_vocabulary().contains("embrace"));  // the bundled model knows it: kept
-  auto kept = bundled().read("Two old friends embrace warmly.");
-  EXPECT_EQ(mapped(kept, "embrace"), "");
-  const LexicalFrontEnd lacking(without({"embrace"}), wordnet());
-  auto r = lacking.read("Two old friends embrace warmly.");
+  EXPECT_FALSE(bundled_vocabulary().contains("embrace"));  // held out of the training captions
+  auto kept = bundled().read("Two old friends hug warmly.");
+  EXPECT_TRUE(kept.mappings.empty()) << kept.describe();  // a word the model knows is kept
+  auto r = bundled().read("Two old friends embrace warmly.");
   EXPECT_EQ(mapped(r, "embrace"), "hug") << r.describe();
   EXPECT_EQ(r.text, "two old friends hug warmly");
   EXPECT_EQ(r.unknown, std::vector<std::string>{"old"});
@@ -97,15 +81,15 @@ TEST(LexicalFrontEnd, EmbraceReadsAsHugWhenTheModelLacksIt) {
 }
 
 TEST(LexicalFrontEnd, LemmatisationComesFirst) {
-  auto r = bundled().read("hugging and hugged and dances and punching");
+  auto r = bundled().read("hugging and kicking and dances and punching");
   EXPECT_EQ(mapped(r, "hugging"), "hug");
-  EXPECT_EQ(mapped(r, "hugged"), "hug");
+  EXPECT_EQ(mapped(r, "kicking"), "kick");
   EXPECT_EQ(mapped(r, "dances"), "dance");
   EXPECT_EQ(mapped(r, "punching"), "punch");
 }
 
 TEST(LexicalFrontEnd, KnownWordsPassUnchanged) {
-  const std::string caption = "One person extends the right hand, and the other grasps it and shakes it.";
+  const std::string caption = "One person extends the right hand, and the other holds it and shakes it.";
   auto r = bundled().read(caption);
   EXPECT_FALSE(r.changed()) << r.describe();
   std::string words;
@@ -121,17 +105,18 @@ TEST(LexicalFrontEnd, StopWordsAreNeverMappedNorTargets) {
   EXPECT_EQ(mapped(r, "she"), "");
   EXPECT_EQ(mapped(r, "his"), "");
   EXPECT_NE(mapped(r, "inch"), "in") << r.describe();
-  EXPECT_TRUE(listed_unknown(r, "he"));
-  EXPECT_TRUE(listed_unknown(r, "his"));
+  for (const char* w : {"he", "his"}) {  // kept as they are: known, or else unknown
+    EXPECT_TRUE(bundled_vocabulary().contains(w) || listed_unknown(r, w)) << w << ": " << r.describe();
+  }
   for (const auto& m : r.mappings) EXPECT_NE(m.as, "in") << r.describe();
   EXPECT_EQ(bundled().map_word("the"), "the");
   EXPECT_EQ(bundled().map_word("whom"), "whom");  // a stop word the vocabulary lacks: not mapped
 }
 
 TEST(LexicalFrontEnd, UnrelatedWordsStayUnknown) {
-  auto r = bundled().read("xyzzy blorp happily quickly, old.");
+  auto r = bundled().read("xyzzy blorp sadly, old.");
   EXPECT_TRUE(r.mappings.empty()) << r.describe();
-  EXPECT_EQ(r.unknown, (std::vector<std::string>{"xyzzy", "blorp", "happily", "quickly", "old"}));
+  EXPECT_EQ(r.unknown, (std::vector<std::string>{"xyzzy", "blorp", "sadly", "old"}));
   EXPECT_EQ(bundled().map_word("xyzzy"), "");
   // Each word listed once, in the order of the text.
   auto twice = bundled().read("old clasp old clasp");
@@ -143,8 +128,8 @@ TEST(LexicalFrontEnd, ACostOfZeroKeepsOnlySynonymsAndLemmas) {
   LexicalOptions options;
   options.max_cost = 0;
   const LexicalFrontEnd strict(bundled_vocabulary(), wordnet(), options);
-  auto r = strict.read("they stride and nudge and hugged");
-  EXPECT_EQ(mapped(r, "hugged"), "hug");
+  auto r = strict.read("they stride and nudge and hugging");
+  EXPECT_EQ(mapped(r, "hugging"), "hug");
   EXPECT_EQ(mapped(r, "nudge"), "");  // push is its hypernym: one edge away
   EXPECT_TRUE(listed_unknown(r, "nudge"));
   options.max_cost = 5;

@@ -49,7 +49,11 @@ EvaluatorTrainResult train_evaluator(const EvaluatorTrainOptions& options);
 struct EvalClips {
   std::vector<std::string> ids;
   std::vector<std::string> roots;      // the data folder of each clip
-  std::vector<std::string> captions;
+  std::vector<std::string> captions;   // what generation reads (the split's caption folder)
+  // What the evaluator reads: the same, except on test_phrasing, where the held-out caption is
+  // generated from and the clip's first in-template caption (annots/) graded against, since the
+  // evaluator knows only the training captions' words.
+  std::vector<std::string> grading_captions;
   std::vector<int64_t> frames;         // frames of each clip as used (<= max_frames)
   std::vector<at::Tensor> joints;      // [2, T, 22, 3] each
   std::vector<at::Tensor> rotations;   // [2, T, 22, 4] each
