@@ -107,6 +107,15 @@ at::Tensor encode_text(const GeneratorModel& m, const PromptReading& reading, in
   return m.text->encode_tokens(batch);  // [copies, Dt]
 }
 
+// The same interaction with person 1 and person 2 trading places.
+Interaction persons_traded(const Interaction& x) {
+  Interaction out = x;
+  out.joints = x.joints.flip(0).contiguous();       // [2, T, 22, 3]
+  out.rotations = x.rotations.flip(0).contiguous(); // [2, T, 22, 4]
+  out.contacts = x.contacts.flip(0).contiguous();   // [2, T, 4]
+  return out;
+}
+
 // What an Interaction keeps of the reading: "" when the text was read as written.
 std::string reading_note(const PromptReading& reading) { return reading.changed() ? reading.describe() : ""; }
 
@@ -297,6 +306,26 @@ GenerateResult Pipeline::edit_window(const Interaction& source, const EditOption
 
 GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
                               const ProgressCallback& progress) const {
+  // The text makes person 2 the active one: the persons trade places for the edit (person 2's
+  // canonical frame, person 2 first on the timeline, as the active person is in training; a role
+  // flag alone left person 2 facing as person 1 faces, turned away from person 1) and back after.
+  if (edit_roles(o.text, o.persons).swap) {
+    source.validate();
+    EditOptions traded = o;
+    traded.text = swap_person_words(o.text);
+    traded.persons = o.persons == EditPersons::second ? EditPersons::first
+                     : o.persons == EditPersons::first ? EditPersons::second
+                                                       : EditPersons::both;
+    GenerateResult r = edit(persons_traded(source), traded, progress);
+    std::vector<std::string> warnings;
+    r.reading = read(o.text, o.wordnet, warnings);
+    for (auto& x : r.interactions) {
+      x = persons_traded(x);
+      x.text = o.text;
+      x.reading = reading_note(r.reading);
+    }
+    return r;
+  }
   const ComputeSession session;  // one call at a time, on the idle cores
   const GeneratorModel& m = *model_;
   const Reporter report(progress);

@@ -149,6 +149,31 @@ TEST(PipelineEdit, OutsideTheRegionNothingChanges) {
   EXPECT_TRUE(again.joints.equal(first_only.joints));
 }
 
+// Person 2 made the active one by the text is edited as the first person of the pair traded
+// around (its own canonical frame, first on the timeline), and traded back: exactly that edit.
+TEST(PipelineEdit, AnActivePersonTwoIsEditedAsTheFirstOfThePairTradedAround) {
+  auto source = tiny().generate(prompt(61, 3)).interactions[0];
+  auto traded = source;
+  traded.joints = source.joints.flip(0).contiguous();
+  traded.rotations = source.rotations.flip(0).contiguous();
+  traded.contacts = source.contacts.flip(0).contiguous();
+  EditOptions o;
+  o.text = "the second person pushes the first";
+  o.start = 20;
+  o.end = 40;
+  o.persons = EditPersons::second;
+  o.sampling.iterations = 4;
+  const auto edited = tiny().edit(source, o).interactions[0];
+  EditOptions as_first = o;
+  as_first.text = "the first person pushes the second";
+  as_first.persons = EditPersons::first;
+  const auto expected = tiny().edit(traded, as_first).interactions[0];
+  EXPECT_TRUE(edited.joints.equal(expected.joints.flip(0)));
+  EXPECT_TRUE(edited.rotations.equal(expected.rotations.flip(0)));
+  EXPECT_TRUE(edited.joints[0].equal(source.joints[0]));  // person 1 kept
+  EXPECT_EQ(edited.text, o.text);
+}
+
 TEST(PipelineEdit, BadRegionsAndInputsAreRefused) {
   auto source = tiny().generate(prompt(41)).interactions[0];
   auto edit = [&](int64_t start, int64_t end) {
