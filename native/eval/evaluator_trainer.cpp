@@ -99,9 +99,10 @@ EvaluatorTrainResult train_evaluator(const EvaluatorTrainOptions& options) {
   std::vector<std::string> all_captions;
   std::vector<at::Tensor> plain;
   for (const auto& clip : train.clips()) {
+    const bool mirrored = mirrors_clip(options.mirror, clip.captions);
     for (const auto& c : clip.captions) {
       all_captions.push_back(c);
-      if (mirrors_clip(options.mirror, clip.captions)) all_captions.push_back(mirror_caption(c));
+      if (mirrored) all_captions.push_back(mirror_caption(c));
     }
     plain.push_back(evaluator_features(clip.joints.slice(1, 0, options.max_frames),
                                        clip.rotations.slice(1, 0, options.max_frames)));

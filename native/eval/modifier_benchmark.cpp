@@ -13,9 +13,6 @@ namespace hitmm {
 
 void ModifierBenchmarkOptions::validate() const {
   if (data.empty()) throw InvalidArgument("data: a data folder with kinds.tsv is required");
-  if (split != "train" && split != "val" && split != "test" && split != "test_phrasing") {
-    throw InvalidArgument("split '" + split + "' is not allowed: train, val, test or test_phrasing");
-  }
   if (max_clips == 0 || max_clips < -1) {
     throw InvalidArgument("max_clips = " + std::to_string(max_clips) + " must be >= 1, or -1 for all");
   }

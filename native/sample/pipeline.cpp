@@ -309,10 +309,10 @@ GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
   // The text makes person 2 the active one: the persons trade places for the edit (person 2's
   // canonical frame, person 2 first on the timeline, as the active person is in training; a role
   // flag alone left person 2 facing as person 1 faces, turned away from person 1) and back after.
-  if (edit_roles(o.text, o.persons).swap) {
+  if (const EditRoles roles = edit_roles(o.text, o.persons); roles.swap) {
     source.validate();
     EditOptions traded = o;
-    traded.text = swap_person_words(o.text);
+    traded.text = roles.text;
     traded.persons = o.persons == EditPersons::second ? EditPersons::first
                      : o.persons == EditPersons::first ? EditPersons::second
                                                        : EditPersons::both;
@@ -353,12 +353,8 @@ GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
   auto generator = seeded_generator(o.seed);
   GenerateResult result;
   report(0.0, "text");
-  const EditRoles roles = edit_roles(o.text, o.persons);
   result.reading = read(o.text, o.wordnet, result.warnings);
-  PromptReading as_read = result.reading;  // as the model reads it: "first" and "second" swapped with the roles
-  if (roles.swap) as_read.text = swap_person_words(as_read.text);
-  auto cond = encode_text(m, as_read, 1, result.warnings);  // [1, Dt]
-  const auto swap = at::full({1}, roles.swap, at::kBool);   // person 2 active: identity_pe.h
+  auto cond = encode_text(m, result.reading, 1, result.warnings);  // [1, Dt]; person 1 is the active one
 
   RvqVae tokenizer = m.tokenizer;
   const int64_t ds = tokenizer->downsampling();
@@ -376,10 +372,10 @@ GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
   }
   Tmt tmt = m.tmt;
   auto base = sample_base_layer(tmt, cond, lengths, merged.select(2, 0), editable, o.sampling, generator,
-                                tmt_progress(report), swap);
+                                tmt_progress(report));
   report(0.8, "trt");
   Trt trt = m.trt;
-  auto tokens = sample_residual_layers(trt, cond, lengths, base, merged, editable, o.sampling, generator, swap);
+  auto tokens = sample_residual_layers(trt, cond, lengths, base, merged, editable, o.sampling, generator);
   report(0.95, "decode");
   auto local = decode_pairs(tokenizer, tokens, lengths);                                    // [1, 2, 4n, 262]
   auto absolute = from_space(m.normalizer.denormalize(local), tokenizer->config().feature_space(),

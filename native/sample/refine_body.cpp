@@ -52,28 +52,17 @@ void Body::shift(int64_t t, V3 d) {
 }
 
 void Body::swing(int64_t t, int j, int c, V3 dir) {
-  const V3 origin = pos(t, j);
-  const Quat turn = between(pos(t, c) - origin, dir);
-  const Quat fk_turn = between(rotate(global(t, j), offsets_[c]), dir);
-  const uint32_t moved = kBelow[j] | (1u << j);
-  for (int k = 0; k < kJoints; ++k) {
-    if (!(moved >> k & 1u)) continue;
-    const int64_t i = t * kJoints + k;
-    if (k != j) pos_[i] = origin + rotate(turn, pos_[i] - origin);
-    global_[i] = normalized(fk_turn * global_[i]);
-  }
-  turned_[t] |= moved;
-  changed_[t] = 1;
+  turn(t, j, between(pos(t, c) - pos(t, j), dir), between(rotate(global(t, j), offsets_[c]), dir));
 }
 
-void Body::turn(int64_t t, int j, Quat q) {
+void Body::turn(int64_t t, int j, Quat positions, Quat globals) {
   const V3 origin = pos(t, j);
   const uint32_t moved = kBelow[j] | (1u << j);
   for (int k = 0; k < kJoints; ++k) {
     if (!(moved >> k & 1u)) continue;
     const int64_t i = t * kJoints + k;
-    if (k != j) pos_[i] = origin + rotate(q, pos_[i] - origin);
-    global_[i] = normalized(q * global_[i]);
+    if (k != j) pos_[i] = origin + rotate(positions, pos_[i] - origin);
+    global_[i] = normalized(globals * global_[i]);
   }
   turned_[t] |= moved;
   changed_[t] = 1;
@@ -97,9 +86,11 @@ void Body::reach(int64_t t, int root, int mid, int end, V3 target, V3 pole) {
   const double want = std::acos(std::clamp((l1 * l1 + l2 * l2 - d * d) / (2 * l1 * l2), -1.0, 1.0));
   const Quat open = axis_angle(hinge, want - now), close = axis_angle(hinge, now - want);
   const auto gap = [&](Quat q) { return std::abs(norm(m + rotate(q, e - m) - r) - d); };
-  turn(t, mid, gap(open) <= gap(close) ? open : close);
+  const Quat bend = gap(open) <= gap(close) ? open : close;
+  turn(t, mid, bend, bend);
   // Aim: the root turns the bent limb onto the target.
-  turn(t, root, between(pos(t, end) - r, target - r));
+  const Quat aim = between(pos(t, end) - r, target - r);
+  turn(t, root, aim, aim);
 }
 
 void Body::aim(int64_t t, int j, int c, V3 target) {

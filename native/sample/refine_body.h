@@ -47,9 +47,9 @@ class Body {
   // is to direction `dir` from j; the global rotations by the swing that aligns the rest bone
   // (offset of c under j's rotation) with dir, so forward kinematics gives the new joints.
   void swing(int64_t t, int j, int c, V3 dir);
-  // Turns joint j and everything below it by the world rotation q about j (positions and global
-  // rotations alike).
-  void turn(int64_t t, int j, Quat q);
+  // Turns joint j and everything below it about j: the positions by `positions`, the global
+  // rotations by `globals` (world rotations; the same one when both agree on the bones).
+  void turn(int64_t t, int j, Quat positions, Quat globals);
 
   int64_t T_;
   std::vector<V3> pos_;         // [T * 22]

@@ -18,14 +18,14 @@ namespace hitmm {
 struct ModifierBenchmarkOptions {
   std::string model_dir;         // empty = the bundled model
   std::string data;              // a folder with kinds.tsv (e.g. `hitmm synth`'s output)
-  std::string split = "test";    // train, val, test or test_phrasing (its held-out captions)
+  std::string split = "test";    // train, val, test, test_phrasing (its held-out captions) or all
   int64_t max_clips = -1;        // the split's first clips (-1: all)
   std::vector<uint64_t> seeds{0};
   SamplingOptions sampling;
   bool refine = true;            // the Pipeline's contact refinement
   bool wordnet = true;           // unknown words read through WordNet
 
-  void validate() const;         // InvalidArgument naming the field
+  void validate() const;         // InvalidArgument naming the field (the split: read_split)
 };
 
 struct ModifierBenchmark {
