@@ -59,7 +59,7 @@ stage tmt tmt.ckpt --steps 8000 --batch 64 --lr 8e-4 --warmup 200 --crop-tokens 
 # The default TRT config fills residual layers 1-2 only (bench/results/trt_layers.md).
 stage trt trt.ckpt --steps 4000 --batch 64 --lr 6e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 \
   --max-minutes "${HITMM_MIN_TRT:-50}"
-stage length length.ckpt --steps 1500 --batch 128 --lr 1e-3 --warmup 100 --max-minutes "${HITMM_MIN_LENGTH:-5}"
+stage length length.ckpt --steps 3000 --batch 128 --lr 1e-3 --warmup 100 --max-minutes "${HITMM_MIN_LENGTH:-15}"
 # The evaluator that `hitmm eval` grades with (before the second schedule, so that the first
 # schedule's model can be graded while the second trains): its own seed and architecture (GRUs, not the
 # generator's transformer); its steps, seed and data are kept in the file's metadata.

@@ -19,7 +19,7 @@ const char* const fixed_row_names[n_fixed_rows] = {
 // A clip through the model's tokenizer and back (no generation): the ceiling the tokens set.
 // Graded like a generated interaction: decoded joints and rotations -> evaluator features.
 // Two ablations split what generation costs: `estimated_placement` starts person 2 where the
-// model's placement estimator puts it from the caption and the decoded first frames, as
+// model's placement estimator puts it from the caption and the decoded motion, as
 // generation does; `trt_residuals` keeps the data's base layer and lets the TRT sample the
 // residual layers.
 std::array<Decoded, n_fixed_rows> reconstruct(const GeneratorModel& m, const at::Tensor& joints,
@@ -45,7 +45,8 @@ std::array<Decoded, n_fixed_rows> reconstruct(const GeneratorModel& m, const at:
   out[reconstruction] = graded(local, t.starts);
   const auto cond = m.text->encode_tokens(m.text->tokenize({caption}));  // [1, Dt]
   PlacementEstimator placement = m.placement;
-  const auto offset = placement->forward(cond, local.select(1, 0).unsqueeze(0))[0];  // [1, 2, 262] -> [2]
+  const auto input = placement_input(m.normalizer, local.unsqueeze(0), torch::full({1}, features.size(1), torch::kLong));
+  const auto offset = placement->forward(cond, input)[0];  // [2]
   out[estimated_placement] = graded(local, torch::stack({t.starts[0], t.starts[0] + offset}));
 
   const int64_t n = t.tokens.size(1);

@@ -84,13 +84,14 @@ std::pair<at::Tensor, at::Tensor> motion_of(const at::Tensor& features) {
 
 // Decoded normalised features [V, 2, 4n, 262] in the tokenizer's form -> absolute features in
 // person 1's canonical frame. Root-relative tokenizers: person 1 starts at the origin and person 2
-// where the placement estimator puts it from the text and both first frames; anchored tokenizers
-// carry both paths in the tokens.
-at::Tensor place_pairs(const GeneratorModel& m, const at::Tensor& cond, const at::Tensor& local) {
+// where the placement estimator puts it from the text and the decoded motion (its first `frames`
+// [V] frames); anchored tokenizers carry both paths in the tokens.
+at::Tensor place_pairs(const GeneratorModel& m, const at::Tensor& cond, const at::Tensor& local,
+                       const at::Tensor& frames) {
   const FeatureSpace space = m.tokenizer->config().feature_space();
   if (space == FeatureSpace::anchored) return from_anchored(m.normalizer.denormalize(local));
   PlacementEstimator placement = m.placement;
-  auto offset = placement->forward(cond, local.select(2, 0));    // [V, 2]
+  auto offset = placement->forward(cond, placement_input(m.normalizer, local, frames));  // [V, 2]
   auto starts = at::stack({at::zeros_like(offset), offset}, 1);  // [V, 2, 2]
   return from_root_relative(m.normalizer.denormalize(local), starts);
 }
@@ -252,10 +253,11 @@ GenerateResult Pipeline::generate(const GenerateOptions& o, const ProgressCallba
   auto tokens = sample_residual_layers(trt, cond, lengths, base, {}, editable, o.sampling, generator);
   report(0.95, "decode");
   auto local = decode_pairs(m.tokenizer, tokens, lengths);             // [V, 2, 4n, 262] normalised
-  auto absolute = place_pairs(m, cond, local);                         // [V, 2, 4n, 262] shared frame
+  auto motion_frames = frames > 0 ? at::full({V}, frames - 1, at::kLong) : ds * lengths;  // [V]
+  auto absolute = place_pairs(m, cond, local, motion_frames);          // [V, 2, 4n, 262] shared frame
   report(0.97, "joints");
   for (int64_t v = 0; v < V; ++v) {
-    const int64_t F = frames > 0 ? frames - 1 : ds * lengths[v].item<int64_t>();
+    const int64_t F = motion_frames[v].item<int64_t>();
     auto [joints, rotations] = motion_of(absolute[v].narrow(1, 0, F));  // [2, F + 1, 22, 3 | 4]
     result.interactions.push_back(
         Interaction::from_motion(joints, rotations, o.text, static_cast<int64_t>(o.seed), m.fps));

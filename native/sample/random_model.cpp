@@ -62,6 +62,7 @@ void write_random_model(const std::string& dir, RandomModelSpec s) {
   save_length_estimator(path("length.ckpt"), LengthEstimator(length));
   PlacementConfig placement;
   placement.cond_dim = s.text_width;
+  placement.inputs = "path";
   save_placement_estimator(path("placement.ckpt"), PlacementEstimator(placement));
   write_manifest(dir, "builtin", R"({"note": "random weights, for timing and tests only"})");
 }

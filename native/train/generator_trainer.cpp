@@ -245,6 +245,7 @@ Stage length_stage(const GeneratorTrainOptions& o, const std::shared_ptr<CondCac
     fresh_length.validate();
     PlacementConfig fresh_placement;
     fresh_placement.cond_dim = dt;
+    fresh_placement.inputs = "path";
     length = LengthEstimator(fresh_length);
     placement = PlacementEstimator(fresh_placement);
   } else {
@@ -268,7 +269,7 @@ Stage length_stage(const GeneratorTrainOptions& o, const std::shared_ptr<CondCac
   s.loss = [conds, length, placement](const MotionTokenBatch& b, at::Generator&, const Rows& rows) mutable {
     auto cond = (*conds)(rows(b.captions));
     auto length_loss = length->loss(cond, rows(b.lengths));
-    auto placement_loss = placement->loss(cond, rows(b.first), rows(b.offset));
+    auto placement_loss = placement->loss(cond, PlacementInput{rows(b.first), rows(b.path)}, rows(b.offset));
     auto n = torch::tensor(static_cast<double>(rows.shard.size())), all = torch::tensor(static_cast<double>(rows.batch));
     return Losses{{"total", rows.share(length_loss + placement_loss, n, all)}, {"length_ce", length_loss},
                   {"placement_m", placement_loss}};

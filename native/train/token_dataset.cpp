@@ -9,6 +9,7 @@
 
 #include "hitmm/data/augment.h"
 #include "hitmm/model/crossover.h"
+#include "hitmm/model/placement_estimator.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/motion/features.h"
 #include "hitmm/tokenizer/motion_tokenizer.h"
@@ -34,7 +35,10 @@ TokenClip encode_clip(const at::Tensor& joints, const at::Tensor& rotations, std
   // Frame 0 as the decoder gives it back, the form the placement estimator is fed at generation
   // time (the raw frame differs from it by up to 0.6 std in some channels, measured, which the
   // estimator fitted to the raw frames does not survive).
-  clip.first = tokenizer->decode(coded.tokens).select(1, 0);                       // [2, 262]
+  const auto decoded = tokenizer->decode(coded.tokens).unsqueeze(0);                 // [1, 2, 4n, 262]
+  const auto placement = placement_input(normalizer, decoded, at::full({1}, features.size(1), at::kLong));
+  clip.first = placement.first[0];                                                    // [2, 262]
+  clip.path = placement.path[0];                                                      // [2, K, 68]
   clip.offset = coded.starts[1] - coded.starts[0];                                  // [2]
   clip.captions = std::move(captions);
   return clip;
@@ -100,18 +104,20 @@ MotionTokenBatch TokenDataset::batch(int64_t batch_size, uint64_t seed, int64_t 
   const int64_t Q = chosen.front().size(2);
   auto a = at::full({batch_size, n, Q}, -1, at::kLong), b = at::full({batch_size, n, Q}, -1, at::kLong);
   out.swap = at::zeros({batch_size}, at::kBool);
-  std::vector<at::Tensor> first, offset;
+  std::vector<at::Tensor> first, path, offset;
   for (int64_t i = 0; i < batch_size; ++i) {
     const auto& t = chosen[static_cast<size_t>(i)];  // [2, n_i, Q]
     a[i].narrow(0, 0, t.size(1)).copy_(t[0]);
     b[i].narrow(0, 0, t.size(1)).copy_(t[1]);
     out.swap[i] = static_cast<bool>(swaps[static_cast<size_t>(i)]);
     first.push_back(clips[static_cast<size_t>(i)]->first);
+    path.push_back(clips[static_cast<size_t>(i)]->path);
     offset.push_back(clips[static_cast<size_t>(i)]->offset);
   }
   out.lengths = at::tensor(lengths, at::kLong);
   out.tokens = crossover_merge(a, b, out.lengths, -1, out.swap);  // [B, 2n, Q]
   out.first = at::stack(first);
+  out.path = at::stack(path);
   out.offset = at::stack(offset);
   return out;
 }

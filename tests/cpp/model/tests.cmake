@@ -1,4 +1,4 @@
-# Tests of the model layer (crossover, identity PE, TMT, TRT, masking, CFG, length estimator).
+# Tests of the model layer (crossover, identity PE, TMT, TRT, masking, CFG, length and placement estimators).
 add_executable(hitmm_model_tests
   cpp/model/test_crossover.cpp
   cpp/model/test_identity_pe.cpp
@@ -7,6 +7,7 @@ add_executable(hitmm_model_tests
   cpp/model/test_tmt.cpp
   cpp/model/test_trt.cpp
   cpp/model/test_length_estimator.cpp
+  cpp/model/test_placement_estimator.cpp
 )
 target_link_libraries(hitmm_model_tests PRIVATE hitmm_model GTest::gtest_main)
 target_compile_definitions(hitmm_model_tests PRIVATE HITMM_TEST_DATA_DIR="${HITMM_TEST_DATA_DIR}")

@@ -3,8 +3,9 @@
 // words swapped).
 //
 //   clip joints [2, T, 22, 3] -> features [2, T-1, 262] (person 1's frame) -> tokens [2, n, Q]
-//   + each person's first frame as decoded from its tokens (normalised root-relative) [2, 262]
-//   and the offset of person 2's start from person 1's [2] metres, for the placement estimator.
+//   + what the placement estimator reads of the motion decoded from the tokens (its first frames
+//   [2, 262] and path samples [2, K, 68], placement_estimator.h) and the offset of person 2's start
+//   from person 1's [2] metres.
 // Batches are seeded by (seed, index) like data/batches.h: a mirrored or plain variant, a random
 // caption of the clip, and a random person swap (which person sits first on the timeline).
 #pragma once
@@ -24,6 +25,7 @@ namespace hitmm {
 struct TokenClip {
   at::Tensor tokens;  // [2, n, Q] int64
   at::Tensor first;   // [2, 262] normalised root-relative frame 0, decoded from the tokens
+  at::Tensor path;    // [2, K, 68] placement_input's path of the decoded motion
   at::Tensor offset;  // [2] metres
   std::vector<std::string> captions;
 };
@@ -33,6 +35,7 @@ struct MotionTokenBatch {
   at::Tensor lengths;  // [B] per-person token lengths
   at::Tensor swap;     // [B] bool
   at::Tensor first;    // [B, 2, 262] (persons in clip order, not swapped)
+  at::Tensor path;     // [B, 2, K, 68] (the same order)
   at::Tensor offset;   // [B, 2]
   std::vector<std::string> captions;
 };
@@ -48,7 +51,7 @@ class TokenDataset {
   std::vector<std::string> all_captions() const;
 
   // crop > 0: a clip longer than crop tokens per person is cut to a random window of crop tokens
-  // (both persons at the same times); first / offset then still describe the clip's frame 0.
+  // (both persons at the same times); first / path / offset then still describe the whole clip.
   MotionTokenBatch batch(int64_t batch_size, uint64_t seed, int64_t index, int64_t crop = 0,
                          double swap_probability = 0.5) const;
 
