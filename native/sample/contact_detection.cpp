@@ -27,8 +27,12 @@ constexpr BodyTarget kBodyTargets[] = {
     {neck, 0.07},
 };
 constexpr int kWrists[] = {l_wrist, r_wrist};
-// The chest joints of two persons chest to chest (a hug): two chest half-depths.
-constexpr double kChestStandoff = 0.26;
+// The chest joints of two persons chest to chest (a hug), arms between them: the procedural hugs'
+// closest chest joints are 0.36 m apart at the 10th percentile (median 0.40); two chest
+// half-depths (0.26 m) pulled generated hugs 14 cm closer than any, and their hands off the backs.
+constexpr double kChestStandoff = 0.36;
+// A wrist this close to a body target's surface touches it (the evaluator's hand tolerance).
+constexpr double kTouchMargin = 0.05;
 // Runs of close frames interrupted by at most this many frames are one window.
 constexpr int64_t kMaxInterruption = 4;
 
@@ -114,6 +118,32 @@ bool shares_wrist(const ContactWindow& a, const ContactWindow& b) {
   return false;
 }
 
+// Whether person pa's wrist lies on the other's surface (within kTouchMargin of some body target's
+// standoff, or inside it) on frame t: a hand resting on a back or a shoulder. `except`: a target
+// joint not to count (-1: none).
+bool rests_on_body(const Positions& P, int pa, int wrist, int64_t t, int except) {
+  for (const BodyTarget& b : kBodyTargets) {
+    if (b.joint != except && refine::norm(P.at(1 - pa, t, b.joint) - P.at(pa, t, wrist)) <= b.standoff + kTouchMargin) return true;
+  }
+  return false;
+}
+
+// A window that would pull a wrist (its gap stays open) while that wrist rests elsewhere on the
+// other's body on most of the window's frames: following it would take the hand off the body part it
+// lies on (a hug's hand on the back, pulled onto an elbow).
+bool pulls_a_resting_wrist(const Positions& P, const ContactWindow& w) {
+  if (w.kind == ContactKind::chest_chest || w.closest_gap <= 0) return false;
+  std::vector<std::pair<int, int>> wrists{{w.person_a, w.joint_a}};
+  if (w.kind == ContactKind::wrist_wrist) wrists.emplace_back(1 - w.person_a, w.joint_b);
+  for (const auto& [person, wrist] : wrists) {
+    int64_t resting = 0;
+    const int except = w.kind == ContactKind::wrist_body ? w.joint_b : -1;
+    for (int64_t t = w.first; t <= w.last; ++t) resting += rests_on_body(P, person, wrist, t, except);
+    if (2 * resting > w.last - w.first + 1) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 void RefineOptions::validate(int64_t n_frames) const {
@@ -154,6 +184,7 @@ std::vector<ContactWindow> detect_contacts(const Interaction& x, const RefineOpt
   });
   std::vector<ContactWindow> kept;
   for (const ContactWindow& w : found) {
+    if (pulls_a_resting_wrist(P, w)) continue;
     bool free = true;
     for (const ContactWindow& k : kept) {
       if (overlaps(w, k, 2 * o.ease_frames) && (shares_wrist(w, k) || (w.kind == ContactKind::chest_chest && k.kind == w.kind))) {

@@ -25,6 +25,8 @@ constexpr int64_t kPushSmoothing = 4;
 // A push leaves the trunks this much beyond the clearance, for rounding.
 constexpr double kPushMargin = 0.005;
 constexpr int kMaxPushRounds = 3;
+// How far a wrist may lie inside the other's surface (under its standoff) and be left there (m).
+constexpr double kRestingDepth = 0.04;
 // The foot joints whose flags drive the lock (Interaction::contacts columns) and their legs.
 struct FootJoint {
   int flag, joint, hip, knee;
@@ -88,16 +90,20 @@ std::array<double, 2> shares(const RefineOptions& o) {
   return {o.movable[0] ? 1.0 : 0.0, o.movable[1] ? 1.0 : 0.0};
 }
 
-// Where the wrist of a wrist_body window should rest: on the other's surface, on its own side.
+// Where the wrist of a wrist_body window should rest: on the other's surface, on its own side. A
+// wrist already up to kRestingDepth inside the surface rests where it is (a hand on a back lies
+// between the target joints: pulling it onto one of them, a shoulder, takes it off the others);
+// a deeper one comes out to that depth.
 V3 body_goal(const Body& reacher, const Body& other, const ContactWindow& w, int64_t t) {
   const V3 j = other.pos(t, w.joint_b);
-  const V3 away = refine::unit_or(reacher.pos(t, w.joint_a) - j,
-                                  refine::unit_or(reacher.pos(t, joint_parents[joint_parents[w.joint_a]]) - j, V3{0, 1, 0}));
-  return j + away * w.standoff;
+  const V3 wrist = reacher.pos(t, w.joint_a);
+  const V3 away = refine::unit_or(wrist - j, refine::unit_or(reacher.pos(t, joint_parents[joint_parents[w.joint_a]]) - j, V3{0, 1, 0}));
+  const double depth = std::clamp(refine::norm(wrist - j), std::max(0.0, w.standoff - kRestingDepth), w.standoff);
+  return j + away * depth;
 }
 
 // Toward each other where an arm cannot reach its goal or the chests should meet: for each window
-// the largest shortfall inside it (at most max_root_shift_m per person), times the window's weight,
+// its shortfall (at most max_root_shift_m per person), times the window's weight,
 // so the shift is as smooth as the weight and stays inside the window and its ease.
 void shift_for_contacts(Body* body[2], const std::vector<ContactWindow>& windows,
                         const std::vector<std::vector<double>>& weights, const RefineOptions& o) {
@@ -118,7 +124,9 @@ void shift_for_contacts(Body* body[2], const std::vector<ContactWindow>& windows
       const int sa = joint_parents[joint_parents[w.joint_a]];
       if (w.kind == ContactKind::wrist_body) {
         dir = refine::flat(B.pos(t, w.joint_b) - A.pos(t, sa));
-        return std::max(0.0, refine::norm(body_goal(A, B, w, t) - A.pos(t, sa)) - kArmReach * arm_length(A, t, w.joint_a));
+        const V3 goal = body_goal(A, B, w, t);
+        if (refine::norm(goal - A.pos(t, w.joint_a)) < 1e-6) return 0.0;  // resting: no closer
+        return std::max(0.0, refine::norm(goal - A.pos(t, sa)) - kArmReach * arm_length(A, t, w.joint_a));
       }
       const int sb = joint_parents[joint_parents[w.joint_b]];
       const V3 meet = A.pos(t, w.joint_a) + share[a] * (B.pos(t, w.joint_b) - A.pos(t, w.joint_a));
@@ -126,9 +134,16 @@ void shift_for_contacts(Body* body[2], const std::vector<ContactWindow>& windows
       return std::max(0.0, refine::norm(meet - A.pos(t, sa)) - kArmReach * arm_length(A, t, w.joint_a)) +
              std::max(0.0, refine::norm(meet - B.pos(t, sb)) - kArmReach * arm_length(B, t, w.joint_b));
     };
+    // Arms must reach on every frame of the window: its largest shortfall. Chests need to meet only
+    // at their closest: its smallest (the largest pulled generated hugs' chests to 0.27 m, closer than
+    // any hug of the data).
     double need = 0;
     V3 dir;
-    for (int64_t t = w.first; t <= w.last; ++t) need = std::max(need, shortfall(t, dir));
+    if (w.kind == ContactKind::chest_chest) {
+      need = std::max(0.0, w.closest_gap);
+    } else {
+      for (int64_t t = w.first; t <= w.last; ++t) need = std::max(need, shortfall(t, dir));
+    }
     if (need <= 0) continue;
     for (int64_t t = 0; t < T; ++t) {
       if (weights[i][t] <= 0) continue;

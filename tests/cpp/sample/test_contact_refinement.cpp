@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -137,6 +138,45 @@ TEST(ContactRefinement, APairSixtyCentimetresApartIsLeftAlone) {
   EXPECT_TRUE(report.contacts.empty());
   EXPECT_TRUE(y.joints.equal(x.joints));
   EXPECT_TRUE(y.rotations.equal(x.rotations));
+}
+
+// Person 1 (arms down) faces person 0 and walks up until person 0's forward-reaching right wrist
+// is `hold` m in front of person 1's chest joint (spine3) on frames 20-49, then walks back.
+Interaction hand_on_chest(double hold) {
+  Track a = standing(0, true, 1.2, 0, 0);  // the elbow bent: the arm reaches without the roots moving
+  Track b = standing(kPi, false, 0, 0, 0);
+  const auto wa = a.joints()[0][r_wrist], cb = b.joints()[0][spine3];  // [3]
+  for (int64_t t = 0; t < kFrames; ++t) {
+    const double gap = t < 20 ? hold + 0.03 * (20 - t) : t < 50 ? hold : hold + 0.03 * (t - 49);
+    b.root[t].copy_(b.root[t] + wa - cb + torch::tensor({0.0, 0.0, gap}, torch::kFloat));
+  }
+  return pair(a, b);
+}
+
+double wrist_to_chest(const Interaction& x, int64_t t) {
+  return (x.joints[0][t][r_wrist] - x.joints[1][t][spine3]).norm().item<double>();
+}
+
+// A hand on the other's chest 2 cm inside the chest's surface (its standoff, 15 cm from spine3)
+// is touching already and stays where it is; one 9 cm inside comes out to 4 cm inside.
+TEST(ContactRefinement, AWristJustInsideTheOthersSurfaceStaysAndADeeperOneComesOut) {
+  for (const auto& [hold, rests] : {std::pair{0.13, 0.13}, std::pair{0.06, 0.11}}) {
+    const auto x = hand_on_chest(hold);
+    RefineReport report;
+    const auto y = refine_contacts(x, {}, &report);
+    // The hand's window (chest to chest, 40 cm apart, may be one more).
+    const auto hand = std::find_if(report.contacts.begin(), report.contacts.end(),
+                                   [](const ContactWindow& w) { return w.kind == ContactKind::wrist_body; });
+    ASSERT_NE(hand, report.contacts.end()) << "hold " << hold;
+    EXPECT_EQ(hand->joint_b, spine3);
+    EXPECT_EQ(std::count_if(report.contacts.begin(), report.contacts.end(),
+                            [](const ContactWindow& w) { return w.kind != ContactKind::chest_chest; }), 1);
+    for (int64_t t = 25; t <= 45; ++t) {
+      EXPECT_NEAR(wrist_to_chest(x, t), hold, 1e-4);
+      EXPECT_NEAR(wrist_to_chest(y, t), rests, 0.005) << "hold " << hold << " frame " << t;
+    }
+    EXPECT_LT((bones(y.joints) - bones(x.joints)).abs().max().item<double>(), 1e-5);
+  }
 }
 
 TEST(ContactRefinement, IsDeterministic) {

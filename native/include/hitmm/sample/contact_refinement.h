@@ -11,7 +11,7 @@
 //     -> foot lock: while a foot joint's flag is set it stays where it was at the flag's first
 //        frame (leg IK hip-knee-ankle, the ankle turned toward a locked foot), blended out after
 //     -> arm IK: the two shoulder-elbow-wrist chains meet at a common point (the midpoint), a wrist
-//        on a body reaches its surface; eased in and out over ease_frames around each window
+//        on a body reaches its surface (one resting up to 4 cm inside it stays); eased in and out over ease_frames around each window
 //     -> Interaction with the moved joints and the local rotations of the moved joints updated
 //        (swing only, so twist is kept) so that forward kinematics of the rotations and the bone
 //        offsets gives the new joints. Every bone keeps its length on every frame.
@@ -29,7 +29,7 @@ namespace hitmm {
 
 struct RefineOptions {
   double reach_m = 0.30;            // a pair's gap must come within this for a contact
-  double chest_reach_m = 0.20;      // the same for chest to chest (chests within 0.46 m): two people
+  double chest_reach_m = 0.10;      // the same for chest to chest (chests within 0.46 m): two people
                                     // face to face at talking distance have chests ~0.5 m apart
   double slow_m_per_frame = 0.02;   // and their relative speed stay below this (0.6 m/s at 30 fps)
   double approach_m = 0.05;         // the gap shrank at least this much before the window
