@@ -4,6 +4,7 @@
 #include <ATen/ATen.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "hitmm/motion/skeleton.h"
 #include "refine_body.h"
@@ -25,6 +26,11 @@ constexpr int64_t kPushSmoothing = 4;
 // A push leaves the trunks this much beyond the clearance, for rounding.
 constexpr double kPushMargin = 0.005;
 constexpr int kMaxPushRounds = 3;
+// A locked foot whose motion has moved max_foot_drift_m away is planted anew where the motion is,
+// in a step of this many frames that lifts it by up to kReplantLift (m).
+constexpr int64_t kReplantFrames = 6;
+constexpr double kReplantLift = 0.03;
+constexpr double kPi = 3.14159265358979323846;
 // How far a wrist may lie inside the other's surface (under its standoff) and be left there (m).
 constexpr double kRestingDepth = 0.04;
 // The foot joints whose flags drive the lock (Interaction::contacts columns) and their legs.
@@ -202,11 +208,13 @@ int64_t push_trunks_apart(Body* body[2], const std::vector<double>& env, const R
 }
 
 // Foot lock of one person: while a foot joint's flag is set (a flag covers the step from its frame
-// to the next), the joint stays where it was at the run's first frame, or at most
-// max_foot_drift_m from where the motion puts it; after the run the offset fades out over
-// foot_release_frames. Leg IK reaches the locked ankle; the ankle turns toward a
+// to the next), the joint stays where it was at the run's first frame until the motion has moved
+// max_foot_drift_m from it; then it steps (kReplantFrames, lifted) to where the motion is and stays
+// there, so a foot whose motion slides under a set flag shuffles instead of skating; after the run
+// the offset fades out over foot_release_frames. Leg IK reaches the locked ankle; the ankle turns toward a
 // locked foot. Returns the frames on which a lock acted.
 int64_t lock_feet(Body& b, const at::Tensor& contacts, const std::vector<double>& env, const RefineOptions& o) {
+  if (o.max_foot_drift_m <= 0) return 0;
   const int64_t T = b.n_frames();
   auto flags = contacts.accessor<float, 2>();  // [T, 4]
   // Target offsets of each foot joint, from the shifted motion, before any leg moves. [4][T]
@@ -215,17 +223,29 @@ int64_t lock_feet(Body& b, const at::Tensor& contacts, const std::vector<double>
     const FootJoint& f = kFeet[k];
     std::vector<uint8_t> on(static_cast<size_t>(T));
     for (int64_t t = 0; t < T; ++t) on[t] = flags[t][f.flag] > 0.5f || (t > 0 && flags[t - 1][f.flag] > 0.5f);
-    V3 lock, held, previous;
+    V3 lock, held, previous, step_from;
     int64_t released = -1;  // the last locked frame, while its offset fades out
+    int64_t step = -1;      // the first frame of a re-plant, while it lasts
     for (int64_t t = 0; t < T; ++t) {
       V3 off;
       if (on[t]) {
-        if (t == 0 || !on[t - 1]) lock = b.pos(t, f.joint) + previous;  // from where the refined joint is
-        off = lock - b.pos(t, f.joint);
-        const double drift = refine::norm(off);
-        if (drift > o.max_foot_drift_m) {  // the foot moves on: drag the anchor along
-          off = off * (o.max_foot_drift_m / drift);
-          lock = b.pos(t, f.joint) + off;
+        if (t == 0 || !on[t - 1]) {
+          lock = b.pos(t, f.joint) + previous;  // from where the refined joint is
+          step = -1;
+        }
+        if (step < 0 && refine::norm(lock - b.pos(t, f.joint)) > o.max_foot_drift_m) {
+          step = t;  // the motion has moved on: a short step, not a slide, to where it is now
+          step_from = previous;
+        }
+        if (step >= 0) {
+          const double x = static_cast<double>(t - step + 1) / static_cast<double>(kReplantFrames);
+          off = step_from * (1.0 - refine::smoothstep(x)) + V3{0, kReplantLift * std::sin(kPi * std::min(x, 1.0)), 0};
+          if (x >= 1.0) {
+            step = -1;
+            lock = b.pos(t, f.joint);
+          }
+        } else {
+          off = lock - b.pos(t, f.joint);
         }
         held = off;
         released = t;

@@ -233,6 +233,33 @@ TEST(ContactRefinement, AFootWhoseFlagStaysOnThroughAStepIsHeldOnlyAsFarAsTheDri
   expect_consistent_rotations(y);
 }
 
+// A flagged foot whose motion slides on (1 cm/frame for 60 frames, the body walking on a foot
+// the model calls planted) is held, then planted anew in short steps: on every frame it either
+// stays (under 1 mm) or steps (at least 2 cm), never skates at the motion's speed, and it is never
+// more than the drift limit from its motion.
+TEST(ContactRefinement, AFootWhoseMotionSlidesUnderItsFlagStepsInsteadOfSkating) {
+  Track a = standing(0, false, 0, 0, 0, 0.5), b = standing(0, false, 0, 2.0, 0);
+  for (int64_t t = 0; t < kFrames; ++t) a.root[t][2] = 0.01f * static_cast<float>(std::min<int64_t>(t, 70));
+  auto x = pair(a, b);
+  x.contacts[0].slice(0, 10, 70).select(1, 0).fill_(1);  // l_ankle flagged on frames 10-69
+  RefineOptions o;
+  const auto y = refine_contacts(x, o);
+  int64_t held = 0, stepped = 0;
+  for (int64_t t = 10; t < 70; ++t) {
+    auto d = y.joints[0][t + 1][l_ankle] - y.joints[0][t][l_ankle];
+    const double flat = std::hypot(d[0].item<double>(), d[2].item<double>());
+    EXPECT_TRUE(flat < 1e-3 || flat >= 0.02) << "frame " << t << ": " << flat;
+    held += flat < 1e-3;
+    stepped += flat >= 0.02;
+    auto off = y.joints[0][t][l_ankle] - x.joints[0][t][l_ankle];
+    EXPECT_LE(std::hypot(off[0].item<double>(), off[2].item<double>()), o.max_foot_drift_m + 1e-3) << "frame " << t;
+    EXPECT_LE(off[1].item<double>(), 0.03 + 1e-3) << "frame " << t;
+  }
+  EXPECT_GE(held, 40);
+  EXPECT_GE(stepped, 6);  // 60 cm of motion: three or four steps of a few frames
+  expect_consistent_rotations(y);
+}
+
 double closest_trunks(const Interaction& x, int64_t t) {
   auto idx = torch::tensor({0, 3, 6, 9, 12, 15});
   return torch::cdist(x.joints[0][t].index_select(0, idx), x.joints[1][t].index_select(0, idx)).min().item<double>();

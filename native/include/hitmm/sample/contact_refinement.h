@@ -9,7 +9,8 @@
 //     -> root shifts (bounded, smooth): toward each other where the arms cannot reach or the
 //        chests should meet; apart where the trunks overlap (closer than trunk_clearance_m)
 //     -> foot lock: while a foot joint's flag is set it stays where it was at the flag's first
-//        frame (leg IK hip-knee-ankle, the ankle turned toward a locked foot), blended out after
+//        frame, stepping anew where the motion has moved on (leg IK hip-knee-ankle, the ankle
+//        turned toward a locked foot), blended out after
 //     -> arm IK: the two shoulder-elbow-wrist chains meet at a common point (the midpoint), a wrist
 //        on a body reaches its surface (one resting up to 4 cm inside it stays); eased in and out over ease_frames around each window
 //     -> Interaction with the moved joints and the local rotations of the moved joints updated
@@ -39,9 +40,10 @@ struct RefineOptions {
   double max_root_shift_m = 0.10;   // per person, toward the other, for a contact
   double trunk_clearance_m = 0.20;  // trunk joints of the two persons are kept this far apart
   int64_t foot_release_frames = 6;  // a locked foot returns to its motion over these frames
-  double max_foot_drift_m = 0.15;   // a locked foot is held at most this far from where the motion
-                                    // puts it (the anchor is dragged beyond): the lock removes
-                                    // sliding, not a step whose flag stayed on
+  double max_foot_drift_m = 0.15;   // a locked foot is held until the motion puts it this far
+                                    // away, then planted anew there in a short lifted step: the
+                                    // lock removes sliding, not a step whose flag stayed on (0: no
+                                    // foot lock)
   int64_t first = 0;                // frames that may change: [first, end); end -1 = all
   int64_t end = -1;
   int64_t border_frames = 8;        // inside an interior border of [first, end), changes fade in
