@@ -1,7 +1,9 @@
 #include "hitmm/text/lexical_front_end.h"
 
 #include <algorithm>
+#include <iterator>
 #include <tuple>
+#include <unordered_set>
 #include <utility>
 
 #include "hitmm/core/errors.h"
@@ -44,6 +46,19 @@ bool is_hypernym(const std::string& symbol) { return symbol == "@" || symbol == 
 bool is_hyponym(const std::string& symbol) { return symbol == "~" || symbol == "~i"; }
 
 bool is_number(const std::string& inflection) { return inflection.empty() || inflection == "s"; }
+
+// How many hypernyms up a kind of person may lie below "person" ("stranger": intruder, unwelcome
+// person, person).
+constexpr int64_t kPersonDepth = 6;
+
+// Words after which a noun is meant: articles, demonstratives, quantifiers, numbers, possessives.
+bool is_determiner(const std::string& word) {
+  static const std::unordered_set<std::string> words{
+      "a", "an", "the", "this", "that", "these", "those", "one", "another", "other", "each",
+      "every", "both", "either", "neither", "some", "any", "two", "three", "several", "my",
+      "your", "his", "her", "its", "our", "their", "whose"};
+  return words.count(word) > 0;
+}
 
 bool has_capital(const std::string& word) {
   return std::any_of(word.begin(), word.end(), [](char c) { return c >= 'A' && c <= 'Z'; });
@@ -98,14 +113,63 @@ LexicalFrontEnd::LexicalFrontEnd(const Vocabulary& vocabulary, std::shared_ptr<c
       if (!filed) forms.push_back({word, lemma.inflection, vocabulary.count_of(id)});
     }
   }
+  const auto person = wordnet_->senses("person", PartOfSpeech::noun).synsets;
+  if (!person.empty()) person_.push_back(person.front());
+  if (known_.count("person")) person_singular_ = "person";
+  for (const char* plural : {"people", "persons"}) {
+    if (person_plural_.empty() && known_.count(plural)) person_plural_ = plural;
+  }
 }
 
-std::string LexicalFrontEnd::map_word(const std::string& word) const {
+std::string LexicalFrontEnd::person_word(const std::string& word) const {
+  if (person_.empty()) return "";
+  for (const auto& l : wordnet_->morphy(word)) {
+    if (l.pos != PartOfSpeech::noun || !is_number(l.inflection)) continue;
+    const std::string& as = l.inflection.empty() ? person_singular_ : person_plural_;
+    if (as.empty()) continue;
+    const auto senses = wordnet_->senses(l.lemma, PartOfSpeech::noun);
+    const std::size_t n_start = std::max<std::size_t>(1, static_cast<std::size_t>(senses.n_tagged));
+    // Breadth first up the hypernyms of the tagged senses, at most kPersonDepth levels.
+    std::vector<SynsetId> level(senses.synsets.begin(),
+                                senses.synsets.begin() + static_cast<std::ptrdiff_t>(std::min(n_start, senses.synsets.size())));
+    std::unordered_set<SynsetId, SynsetIdHash> seen(level.begin(), level.end());
+    for (int64_t depth = 0; depth <= kPersonDepth && !level.empty(); ++depth) {
+      std::vector<SynsetId> next;
+      for (const SynsetId id : level) {
+        if (id == person_.front()) return as;
+        for (const auto& pointer : wordnet_->synset(id).pointers) {
+          if (is_hypernym(pointer.symbol) && seen.insert(pointer.target).second) next.push_back(pointer.target);
+        }
+      }
+      level = std::move(next);
+    }
+  }
+  return "";
+}
+
+std::string LexicalFrontEnd::map_word(const std::string& word, bool after_determiner) const {
   if (known_.count(word) || text_detail::is_stop_word(word)) return word;
   const auto lemmas = wordnet_->morphy(word);  // verbs first
   for (const auto& l : lemmas) {
     if (known_.count(l.lemma) && !text_detail::is_stop_word(l.lemma)) return l.lemma;
   }
+  if (lemmas.empty()) return "";
+  if (after_determiner) {
+    // A noun is meant: a kind of person reads as the nearest noun for one ("the boy" -> man), else
+    // as the word for a person ("two dancers" -> people, not the dancing they do).
+    const std::string person = person_word(word);
+    if (!person.empty()) {
+      std::vector<Lemma> nouns;
+      std::copy_if(lemmas.begin(), lemmas.end(), std::back_inserter(nouns),
+                   [](const Lemma& l) { return l.pos == PartOfSpeech::noun; });
+      const std::string nearest = search(nouns);
+      return !nearest.empty() && !person_word(nearest).empty() ? nearest : person;
+    }
+  }
+  return search(lemmas);
+}
+
+std::string LexicalFrontEnd::search(const std::vector<Lemma>& lemmas) const {
   if (lemmas.empty()) return "";
   const std::string& inflection = lemmas.front().inflection;
   const bool has_verb = lemmas.front().pos == PartOfSpeech::verb;
@@ -163,8 +227,9 @@ PromptReading LexicalFrontEnd::read(const std::string& text) const {
   std::size_t n_bytes = words.size() - 1;  // the spaces
   for (const auto& w : words) n_bytes += w.size();
   PromptReading out;
-  for (const auto& word : words) {
-    std::string as = map_word(word);
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::string& word = words[i];
+    std::string as = map_word(word, i > 0 && is_determiner(words[i - 1]));
     if (!as.empty() && as != word) {
       if (n_bytes - word.size() + as.size() > kMaxCaptionBytes) {
         as.clear();

@@ -113,6 +113,31 @@ TEST(LexicalFrontEnd, StopWordsAreNeverMappedNorTargets) {
   EXPECT_EQ(bundled().map_word("whom"), "whom");  // a stop word the vocabulary lacks: not mapped
 }
 
+// A noun for a kind of person the model never saw, after a determiner or a number, reads as its
+// word for a person, of the same number; the same word read as a verb (no determiner before it)
+// does not, nor does a noun that is not a person.
+TEST(LexicalFrontEnd, AKindOfPersonAfterADeterminerReadsAsPerson) {
+  for (const char* word : {"neighbor", "dancers", "guests", "escort", "escorts", "xylophone", "lash"}) {
+    ASSERT_FALSE(bundled_vocabulary().contains(word)) << word;
+  }
+  auto r = bundled().read("The neighbor waves to his escort.");
+  EXPECT_EQ(mapped(r, "neighbor"), "person") << r.describe();
+  EXPECT_EQ(mapped(r, "escort"), "person") << r.describe();
+  auto plural = bundled().read("Two dancers bow, then the guests wave.");
+  EXPECT_EQ(mapped(plural, "dancers"), "people") << plural.describe();
+  EXPECT_EQ(mapped(plural, "guests"), "people") << plural.describe();
+  auto verb = bundled().read("she escorts him");
+  EXPECT_NE(mapped(verb, "escorts"), "person") << verb.describe();
+  auto thing = bundled().read("a xylophone and the lash");
+  EXPECT_NE(mapped(thing, "xylophone"), "person") << thing.describe();
+  EXPECT_NE(mapped(thing, "lash"), "person") << thing.describe();
+  EXPECT_NE(bundled().map_word("escort"), "person");  // no determiner given: its verb senses first
+  EXPECT_EQ(bundled().map_word("escort", true), "person");
+  auto boy = bundled().read("the boy waves");  // a nearer noun for a person than "person"
+  EXPECT_NE(mapped(boy, "boy"), "person") << boy.describe();
+  EXPECT_FALSE(mapped(boy, "boy").empty()) << boy.describe();
+}
+
 TEST(LexicalFrontEnd, UnrelatedWordsStayUnknown) {
   auto r = bundled().read("xyzzy blorp sadly, old.");
   EXPECT_TRUE(r.mappings.empty()) << r.describe();

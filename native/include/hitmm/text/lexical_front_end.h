@@ -16,6 +16,11 @@
 //       sense order, most frequent first); then the same inflection, a noun's other number,
 //       another inflection; then the word the model saw most often in training; then
 //       alphabetical order.
+//     but after a determiner or a number ("the", "another", "two") a kind of person in WordNet
+//     (a tagged noun sense with "person" among its hypernyms, at most six levels up) reads as
+//     the nearest noun for a person its noun senses reach ("the boy" -> man), else as the
+//     vocabulary's word for a person, of the word's number ("another stranger" -> another
+//     person, "two dancers" -> two people, not the dancing they do)
 //   -> PromptReading {text: "two old friends hug warmly", mappings: [embrace -> hug],
 //                     unknown: [old]}
 //
@@ -58,7 +63,8 @@ class LexicalFrontEnd {
   PromptReading read(const std::string& text) const;
 
   // The vocabulary word one word is read as: itself when known or a stop word; "" when unknown.
-  std::string map_word(const std::string& word) const;
+  // after_determiner: the word follows a determiner or a number, so a noun is meant.
+  std::string map_word(const std::string& word, bool after_determiner = false) const;
 
  private:
   struct Form {
@@ -67,10 +73,18 @@ class LexicalFrontEnd {
     int64_t count = 0;       // training count
   };
 
+  // The word for a person of the word's number when it is a kind of person, else "".
+  std::string person_word(const std::string& word) const;
+  // The nearest vocabulary word from these readings' senses (the graph search above), or "".
+  std::string search(const std::vector<Lemma>& lemmas) const;
+
   std::shared_ptr<const WordNet> wordnet_;
   LexicalOptions options_;
   std::unordered_set<std::string> known_;
   std::unordered_map<std::string, std::vector<Form>> forms_;  // lemma -> vocabulary words
+  std::vector<SynsetId> person_;     // WordNet's synset for a person (empty when it lacks one)
+  std::string person_singular_;      // the vocabulary's "person", "" when it lacks it
+  std::string person_plural_;        // its "people" (or "persons"), "" when it lacks both
 };
 
 }  // namespace hitmm
