@@ -60,6 +60,44 @@ bool is_determiner(const std::string& word) {
   return words.count(word) > 0;
 }
 
+// The adjectives an adverb lemma is derived from: the pertainyms of its tagged senses, or of its
+// first (most frequent) sense only.
+std::vector<SynsetId> derived_adjectives(const WordNet& wordnet, const std::string& adverb, bool first_only) {
+  std::vector<SynsetId> out;
+  const auto senses = wordnet.senses(adverb, PartOfSpeech::adverb);
+  const std::size_t n_start =
+      first_only ? 1 : std::max<std::size_t>(1, static_cast<std::size_t>(senses.n_tagged));
+  for (std::size_t k = 0; k < senses.synsets.size() && k < n_start; ++k) {
+    for (const auto& pointer : wordnet.synset(senses.synsets[k]).pointers) {
+      if (pointer.symbol == "\\" && pointer.target.pos == PartOfSpeech::adjective) out.push_back(pointer.target);
+    }
+  }
+  return out;
+}
+
+// An adjective, the synsets of its cluster ("similar to", 1 step) and those it or they "also see"
+// (2 steps), each with its fewest steps.
+std::vector<std::pair<SynsetId, int64_t>> adjective_cluster(const WordNet& wordnet, SynsetId adjective) {
+  std::vector<std::pair<SynsetId, int64_t>> out{{adjective, 0}};
+  auto add = [&](SynsetId id, int64_t steps) {
+    for (const auto& [seen, s] : out) {
+      if (seen == id) return;
+    }
+    out.push_back({id, steps});
+  };
+  const Synset head = wordnet.synset(adjective);
+  for (const auto& p : head.pointers) {
+    if (p.symbol == "&") add(p.target, 1);
+  }
+  const std::size_t n_cluster = out.size();
+  for (std::size_t i = 0; i < n_cluster; ++i) {
+    for (const auto& p : wordnet.synset(out[i].first).pointers) {
+      if (p.symbol == "^" && p.target.pos == PartOfSpeech::adjective) add(p.target, 2);
+    }
+  }
+  return out;
+}
+
 bool has_capital(const std::string& word) {
   return std::any_of(word.begin(), word.end(), [](char c) { return c >= 'A' && c <= 'Z'; });
 }
@@ -111,6 +149,22 @@ LexicalFrontEnd::LexicalFrontEnd(const Vocabulary& vocabulary, std::shared_ptr<c
       auto& forms = forms_[lemma.lemma];
       const bool filed = std::any_of(forms.begin(), forms.end(), [&](const Form& f) { return f.word == word; });
       if (!filed) forms.push_back({word, lemma.inflection, vocabulary.count_of(id)});
+    }
+  }
+  // Each vocabulary adverb under the adjectives it is derived from, their clusters, their "also see".
+  for (int64_t id = kNumSpecialTokens; id < vocabulary.size(); ++id) {
+    const std::string& word = vocabulary.word_of(id);
+    if (text_detail::is_stop_word(word)) continue;
+    // Adverbs only ("slowly"), not words that are adjectives too ("big" also means "boastfully").
+    const auto readings = wordnet_->morphy(word);
+    const bool adverb_only = !readings.empty() && std::all_of(readings.begin(), readings.end(), [](const Lemma& l) {
+      return l.pos == PartOfSpeech::adverb;
+    });
+    if (!adverb_only) continue;
+    for (const SynsetId adjective : derived_adjectives(*wordnet_, word, false)) {
+      for (const auto& [key, steps] : adjective_cluster(*wordnet_, adjective)) {
+        adverbs_[key].push_back({word, steps, vocabulary.count_of(id)});
+      }
     }
   }
   const auto person = wordnet_->senses("person", PartOfSpeech::noun).synsets;
@@ -166,7 +220,27 @@ std::string LexicalFrontEnd::map_word(const std::string& word, bool after_determ
       return !nearest.empty() && !person_word(nearest).empty() ? nearest : person;
     }
   }
-  return search(lemmas);
+  const std::string nearest = search(lemmas);
+  return nearest.empty() ? adverb_word(lemmas) : nearest;
+}
+
+std::string LexicalFrontEnd::adverb_word(const std::vector<Lemma>& lemmas) const {
+  constexpr int64_t kMaxSteps = 3;
+  std::tuple<int64_t, int64_t, std::string> best{kMaxSteps + 1, 0, ""};  // steps, -count, word
+  for (const auto& l : lemmas) {
+    if (l.pos != PartOfSpeech::adverb || !l.inflection.empty()) continue;
+    // Its first sense only: a rarer one strays ("loudly" as "obstreperously" reached "reluctantly").
+    for (const SynsetId adjective : derived_adjectives(*wordnet_, l.lemma, true)) {
+      for (const auto& [key, steps] : adjective_cluster(*wordnet_, adjective)) {
+        auto it = adverbs_.find(key);
+        if (it == adverbs_.end()) continue;
+        for (const AdverbKey& a : it->second) {
+          best = std::min(best, std::make_tuple(steps + a.steps, -a.count, a.word));
+        }
+      }
+    }
+  }
+  return std::get<0>(best) <= kMaxSteps ? std::get<2>(best) : "";
 }
 
 std::string LexicalFrontEnd::search(const std::vector<Lemma>& lemmas) const {

@@ -138,6 +138,23 @@ TEST(LexicalFrontEnd, AKindOfPersonAfterADeterminerReadsAsPerson) {
   EXPECT_FALSE(mapped(boy, "boy").empty()) << boy.describe();
 }
 
+// An adverb of manner the graph search cannot place reads as the vocabulary's adverb derived from
+// an adjective of the same cluster; a rare sense does not lead it astray, and a word that is an
+// adjective too ("big") is no target.
+TEST(LexicalFrontEnd, AnAdverbReadsAsTheAdverbOfItsAdjectivesCluster) {
+  for (const char* word : {"lazily", "leisurely", "speedily", "hurriedly", "loudly", "proudly"}) {
+    ASSERT_FALSE(bundled_vocabulary().contains(word)) << word;
+  }
+  auto r = bundled().read("they walk lazily, then leisurely, then speedily and hurriedly");
+  EXPECT_EQ(mapped(r, "lazily"), "slowly") << r.describe();
+  EXPECT_EQ(mapped(r, "leisurely"), "slowly") << r.describe();
+  EXPECT_EQ(mapped(r, "speedily"), "quickly") << r.describe();
+  EXPECT_EQ(mapped(r, "hurriedly"), "quickly") << r.describe();
+  auto astray = bundled().read("they wave loudly and proudly");
+  EXPECT_TRUE(mapped(astray, "loudly").empty()) << astray.describe();  // not "reluctantly" by "obstreperously"
+  EXPECT_NE(mapped(astray, "proudly"), "big") << astray.describe();
+}
+
 TEST(LexicalFrontEnd, UnrelatedWordsStayUnknown) {
   auto r = bundled().read("xyzzy blorp sadly, old.");
   EXPECT_TRUE(r.mappings.empty()) << r.describe();

@@ -21,6 +21,10 @@
 //     the nearest noun for a person its noun senses reach ("the boy" -> man), else as the
 //     vocabulary's word for a person, of the word's number ("another stranger" -> another
 //     person, "two dancers" -> two people, not the dancing they do)
+//     an adverb the search leaves unknown -> the vocabulary's adverb derived from an adjective
+//     of the same cluster: the adjectives they are derived from (WordNet's pertainym "\"), their
+//     cluster ("similar to" "&") or an "also see" "^", at most three such steps in all
+//     ("sluggishly": sluggish & slow <- "slowly"; "swiftly": swift & fast & quick <- "quickly")
 //   -> PromptReading {text: "two old friends hug warmly", mappings: [embrace -> hug],
 //                     unknown: [old]}
 //
@@ -77,11 +81,21 @@ class LexicalFrontEnd {
   std::string person_word(const std::string& word) const;
   // The nearest vocabulary word from these readings' senses (the graph search above), or "".
   std::string search(const std::vector<Lemma>& lemmas) const;
+  // An adverb of manner the search cannot place, by the adjectives it is derived from: the
+  // vocabulary's adverb whose adjective shares the cluster, or "".
+  std::string adverb_word(const std::vector<Lemma>& lemmas) const;
+
+  struct AdverbKey {
+    std::string word;  // the vocabulary's adverb ("slowly")
+    int64_t steps = 0;  // from its adjective: 0 the adjective, 1 its cluster, 2 an "also see"
+    int64_t count = 0;
+  };
 
   std::shared_ptr<const WordNet> wordnet_;
   LexicalOptions options_;
   std::unordered_set<std::string> known_;
   std::unordered_map<std::string, std::vector<Form>> forms_;  // lemma -> vocabulary words
+  std::unordered_map<SynsetId, std::vector<AdverbKey>, SynsetIdHash> adverbs_;  // adjective -> adverbs
   std::vector<SynsetId> person_;     // WordNet's synset for a person (empty when it lacks one)
   std::string person_singular_;      // the vocabulary's "person", "" when it lacks it
   std::string person_plural_;        // its "people" (or "persons"), "" when it lacks both
