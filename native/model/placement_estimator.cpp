@@ -6,6 +6,7 @@
 #include "hitmm/core/json_fields.h"
 #include "dropout.h"
 #include "hitmm/motion/features.h"
+#include "hitmm/motion/root_relative.h"
 #include "hitmm/motion/skeleton.h"
 #include "model_checks.h"
 
@@ -57,9 +58,7 @@ PlacementInput placement_input(const Normalizer& normalizer, const at::Tensor& l
   expect_range(frames, 1, F, "frames");
   auto motion = normalizer.denormalize(local).to(torch::kFloat);  // [B, 2, F, 262] metres
   auto joints = motion.narrow(-1, feature_block::positions, joint_dims);                  // [B, 2, F, 66]
-  auto v = motion.narrow(-1, feature_block::velocities + 3 * pelvis, 3);                   // [B, 2, F, 3]
-  auto step = torch::stack({v.select(-1, 0), v.select(-1, 2)}, -1);                        // [B, 2, F, 2]
-  auto displacement = torch::cumsum(step, 2) - step;  // d(t): the steps before t        [B, 2, F, 2]
+  auto displacement = pelvis_displacement(motion);                                         // [B, 2, F, 2] d(t)
   auto fraction = torch::linspace(0.0, 1.0, K, torch::kDouble);                            // [K]
   auto last = (frames.to(torch::kDouble) - 1).unsqueeze(1);                                // [B, 1]
   auto times = torch::round(fraction.unsqueeze(0) * last).to(torch::kLong);                // [B, K]

@@ -60,17 +60,22 @@ at::Tensor root_start(const at::Tensor& features) {
   return joint_xz(features).select(-3, 0).select(-2, pelvis).contiguous();  // [..., 2]
 }
 
+at::Tensor pelvis_displacement(const at::Tensor& features) {
+  check_features(features, "features");
+  auto v = features.narrow(-1, feature_block::velocities + 3 * pelvis, 3);  // [..., T, 3]
+  auto step = at::stack({v.select(-1, 0), v.select(-1, 2)}, -1);            // [..., T, 2]
+  // The sum of the steps before t: an exclusive cumulative sum.
+  return at::cumsum(step, -2) - step;
+}
+
 at::Tensor from_root_relative(const at::Tensor& local, const at::Tensor& start) {
   check_features(local, "root-relative features");
   auto batch = local.sizes().vec();
   batch.resize(batch.size() - 2);
   batch.push_back(2);
   expect_shape(start, batch, "start");
-  auto v = local.narrow(-1, feature_block::velocities + 3 * pelvis, 3);  // [..., T, 3]
-  auto step = at::stack({v.select(-1, 0), v.select(-1, 2)}, -1);                 // [..., T, 2]
-  // pelvis[t] = start + sum of the steps before t: an exclusive cumulative sum.
-  auto before = at::cumsum(step, -2) - step;
-  auto trajectory = before + start.to(local.dtype()).unsqueeze(-2);  // [..., T, 2]
+  // pelvis[t] = start + the steps before t.
+  auto trajectory = pelvis_displacement(local) + start.to(local.dtype()).unsqueeze(-2);  // [..., T, 2]
   return shift_xz(local.contiguous(), trajectory);
 }
 

@@ -135,9 +135,9 @@ bool pulls_a_resting_wrist(const Positions& P, const ContactWindow& w) {
   if (w.kind == ContactKind::chest_chest || w.closest_gap <= 0) return false;
   std::vector<std::pair<int, int>> wrists{{w.person_a, w.joint_a}};
   if (w.kind == ContactKind::wrist_wrist) wrists.emplace_back(1 - w.person_a, w.joint_b);
+  const int except = w.kind == ContactKind::wrist_body ? w.joint_b : -1;
   for (const auto& [person, wrist] : wrists) {
     int64_t resting = 0;
-    const int except = w.kind == ContactKind::wrist_body ? w.joint_b : -1;
     for (int64_t t = w.first; t <= w.last; ++t) resting += rests_on_body(P, person, wrist, t, except);
     if (2 * resting > w.last - w.first + 1) return true;
   }

@@ -30,7 +30,6 @@ constexpr int kMaxPushRounds = 3;
 // in a step of this many frames that lifts it by up to kReplantLift (m).
 constexpr int64_t kReplantFrames = 6;
 constexpr double kReplantLift = 0.03;
-constexpr double kPi = 3.14159265358979323846;
 // How far a wrist may lie inside the other's surface (under its standoff) and be left there (m).
 constexpr double kRestingDepth = 0.04;
 // The foot joints whose flags drive the lock (Interaction::contacts columns) and their legs.
@@ -211,8 +210,8 @@ int64_t push_trunks_apart(Body* body[2], const std::vector<double>& env, const R
 // to the next), the joint stays where it was at the run's first frame until the motion has moved
 // max_foot_drift_m from it; then it steps (kReplantFrames, lifted) to where the motion is and stays
 // there, so a foot whose motion slides under a set flag shuffles instead of skating; after the run
-// the offset fades out over foot_release_frames. Leg IK reaches the locked ankle; the ankle turns toward a
-// locked foot. Returns the frames on which a lock acted.
+// the offset fades out over foot_release_frames. Leg IK reaches the locked ankle; the ankle turns
+// toward a locked foot. Returns the frames on which a lock acted.
 int64_t lock_feet(Body& b, const at::Tensor& contacts, const std::vector<double>& env, const RefineOptions& o) {
   if (o.max_foot_drift_m <= 0) return 0;
   const int64_t T = b.n_frames();
@@ -239,7 +238,7 @@ int64_t lock_feet(Body& b, const at::Tensor& contacts, const std::vector<double>
         }
         if (step >= 0) {
           const double x = static_cast<double>(t - step + 1) / static_cast<double>(kReplantFrames);
-          off = step_from * (1.0 - refine::smoothstep(x)) + V3{0, kReplantLift * std::sin(kPi * std::min(x, 1.0)), 0};
+          off = step_from * (1.0 - refine::smoothstep(x)) + V3{0, kReplantLift * std::sin(M_PI * std::min(x, 1.0)), 0};
           if (x >= 1.0) {
             step = -1;
             lock = b.pos(t, f.joint);

@@ -145,18 +145,14 @@ LexicalFrontEnd::LexicalFrontEnd(const Vocabulary& vocabulary, std::shared_ptr<c
     const std::string& word = vocabulary.word_of(id);
     known_.insert(word);
     if (text_detail::is_stop_word(word)) continue;
-    for (const auto& lemma : wordnet_->morphy(word)) {
+    const auto readings = wordnet_->morphy(word);
+    for (const auto& lemma : readings) {
       auto& forms = forms_[lemma.lemma];
       const bool filed = std::any_of(forms.begin(), forms.end(), [&](const Form& f) { return f.word == word; });
       if (!filed) forms.push_back({word, lemma.inflection, vocabulary.count_of(id)});
     }
-  }
-  // Each vocabulary adverb under the adjectives it is derived from, their clusters, their "also see".
-  for (int64_t id = kNumSpecialTokens; id < vocabulary.size(); ++id) {
-    const std::string& word = vocabulary.word_of(id);
-    if (text_detail::is_stop_word(word)) continue;
-    // Adverbs only ("slowly"), not words that are adjectives too ("big" also means "boastfully").
-    const auto readings = wordnet_->morphy(word);
+    // An adverb ("slowly", not a word that is an adjective too: "big" also means "boastfully") under
+    // the adjectives it is derived from, their clusters, their "also see".
     const bool adverb_only = !readings.empty() && std::all_of(readings.begin(), readings.end(), [](const Lemma& l) {
       return l.pos == PartOfSpeech::adverb;
     });
@@ -168,7 +164,7 @@ LexicalFrontEnd::LexicalFrontEnd(const Vocabulary& vocabulary, std::shared_ptr<c
     }
   }
   const auto person = wordnet_->senses("person", PartOfSpeech::noun).synsets;
-  if (!person.empty()) person_.push_back(person.front());
+  if (!person.empty()) person_ = person.front();
   if (known_.count("person")) person_singular_ = "person";
   for (const char* plural : {"people", "persons"}) {
     if (person_plural_.empty() && known_.count(plural)) person_plural_ = plural;
@@ -176,7 +172,7 @@ LexicalFrontEnd::LexicalFrontEnd(const Vocabulary& vocabulary, std::shared_ptr<c
 }
 
 std::string LexicalFrontEnd::person_word(const std::string& word) const {
-  if (person_.empty()) return "";
+  if (!person_) return "";
   for (const auto& l : wordnet_->morphy(word)) {
     if (l.pos != PartOfSpeech::noun || !is_number(l.inflection)) continue;
     const std::string& as = l.inflection.empty() ? person_singular_ : person_plural_;
@@ -190,7 +186,7 @@ std::string LexicalFrontEnd::person_word(const std::string& word) const {
     for (int64_t depth = 0; depth <= kPersonDepth && !level.empty(); ++depth) {
       std::vector<SynsetId> next;
       for (const SynsetId id : level) {
-        if (id == person_.front()) return as;
+        if (id == *person_) return as;
         for (const auto& pointer : wordnet_->synset(id).pointers) {
           if (is_hypernym(pointer.symbol) && seen.insert(pointer.target).second) next.push_back(pointer.target);
         }

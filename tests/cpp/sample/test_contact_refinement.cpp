@@ -58,17 +58,20 @@ Interaction pair(const Track& a, const Track& b) {
   return x;
 }
 
-// Person 1 faces person 0 and walks up (3 cm/frame) until the right wrists are `hold` m apart in
-// Z (frames 20-49), then walks back: the handshake approach.
-Interaction handshake(double hold, double elbow_bend = 1.6) {
-  Track a = standing(0, true, elbow_bend, 0, 0);
-  Track b = standing(kPi, true, elbow_bend, 0, 0);
-  const auto wa = a.joints()[0][r_wrist], wb = b.joints()[0][r_wrist];  // [3]
+// Person 1 (b, facing person 0) walks up (3 cm/frame) until its joint_b is `hold` m from person
+// 0's joint_a in Z (frames 20-49), then walks back.
+Interaction approach(const Track& a, Track b, int joint_a, int joint_b, double hold) {
+  const auto ja = a.joints()[0][joint_a], jb = b.joints()[0][joint_b];  // [3]
   for (int64_t t = 0; t < kFrames; ++t) {
     const double gap = t < 20 ? hold + 0.03 * (20 - t) : t < 50 ? hold : hold + 0.03 * (t - 49);
-    b.root[t].copy_(b.root[t] + wa - wb + torch::tensor({0.0, 0.0, gap}, torch::kFloat));
+    b.root[t].copy_(b.root[t] + ja - jb + torch::tensor({0.0, 0.0, gap}, torch::kFloat));
   }
   return pair(a, b);
+}
+
+// The handshake approach: the right wrists `hold` m apart.
+Interaction handshake(double hold, double elbow_bend = 1.6) {
+  return approach(standing(0, true, elbow_bend, 0, 0), standing(kPi, true, elbow_bend, 0, 0), r_wrist, r_wrist, hold);
 }
 
 double wrist_distance(const Interaction& x, int64_t t) {
@@ -140,17 +143,10 @@ TEST(ContactRefinement, APairSixtyCentimetresApartIsLeftAlone) {
   EXPECT_TRUE(y.rotations.equal(x.rotations));
 }
 
-// Person 1 (arms down) faces person 0 and walks up until person 0's forward-reaching right wrist
-// is `hold` m in front of person 1's chest joint (spine3) on frames 20-49, then walks back.
+// Person 1 (arms down) walks up until person 0's forward-reaching right wrist is `hold` m in front
+// of person 1's chest joint (spine3). The elbow is bent: the arm reaches without the roots moving.
 Interaction hand_on_chest(double hold) {
-  Track a = standing(0, true, 1.2, 0, 0);  // the elbow bent: the arm reaches without the roots moving
-  Track b = standing(kPi, false, 0, 0, 0);
-  const auto wa = a.joints()[0][r_wrist], cb = b.joints()[0][spine3];  // [3]
-  for (int64_t t = 0; t < kFrames; ++t) {
-    const double gap = t < 20 ? hold + 0.03 * (20 - t) : t < 50 ? hold : hold + 0.03 * (t - 49);
-    b.root[t].copy_(b.root[t] + wa - cb + torch::tensor({0.0, 0.0, gap}, torch::kFloat));
-  }
-  return pair(a, b);
+  return approach(standing(0, true, 1.2, 0, 0), standing(kPi, false, 0, 0, 0), r_wrist, spine3, hold);
 }
 
 double wrist_to_chest(const Interaction& x, int64_t t) {

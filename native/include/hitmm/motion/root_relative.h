@@ -30,6 +30,9 @@ std::string feature_space_name(FeatureSpace space);
 at::Tensor to_root_relative(const at::Tensor& features);
 // The pelvis X/Z of frame 0: features [..., T, 262] absolute -> [..., 2] metres.
 at::Tensor root_start(const at::Tensor& features);
+// The pelvis X/Z displacement since frame 0 (the pelvis velocities of the frames before t):
+// features [..., T, 262] (any form) -> [..., T, 2] metres.
+at::Tensor pelvis_displacement(const at::Tensor& features);
 // local [..., T, 262] root-relative, start [..., 2] -> [..., T, 262] absolute.
 at::Tensor from_root_relative(const at::Tensor& local, const at::Tensor& start);
 // features [..., T, 262] absolute -> [..., T, 262] anchored, and back (exact).

@@ -12,7 +12,8 @@
 //        frame, stepping anew where the motion has moved on (leg IK hip-knee-ankle, the ankle
 //        turned toward a locked foot), blended out after
 //     -> arm IK: the two shoulder-elbow-wrist chains meet at a common point (the midpoint), a wrist
-//        on a body reaches its surface (one resting up to 4 cm inside it stays); eased in and out over ease_frames around each window
+//        on a body reaches its surface (one resting up to 4 cm inside it stays); eased in and out
+//        over ease_frames around each window
 //     -> Interaction with the moved joints and the local rotations of the moved joints updated
 //        (swing only, so twist is kept) so that forward kinematics of the rotations and the bone
 //        offsets gives the new joints. Every bone keeps its length on every frame.

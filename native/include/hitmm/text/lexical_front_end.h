@@ -34,6 +34,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -96,7 +97,7 @@ class LexicalFrontEnd {
   std::unordered_set<std::string> known_;
   std::unordered_map<std::string, std::vector<Form>> forms_;  // lemma -> vocabulary words
   std::unordered_map<SynsetId, std::vector<AdverbKey>, SynsetIdHash> adverbs_;  // adjective -> adverbs
-  std::vector<SynsetId> person_;     // WordNet's synset for a person (empty when it lacks one)
+  std::optional<SynsetId> person_;  // WordNet's synset for a person, when it has one
   std::string person_singular_;      // the vocabulary's "person", "" when it lacks it
   std::string person_plural_;        // its "people" (or "persons"), "" when it lacks both
 };
