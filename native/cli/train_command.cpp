@@ -110,6 +110,13 @@ void add_generator_stage(CLI::App& train, GeneratorStage stage, const std::strin
     cmd->add_option("--region-masks", o->region_masks,
                     "share of samples masked only inside a time region, as edits are (0 to 1)")
         ->capture_default_str();
+    cmd->add_option("--reaction-masks", o->reaction_masks,
+                    "share of samples masking one person's whole timeline, as reactions do (0 to 1, with --region-masks at most 1)")
+        ->capture_default_str();
+    cmd->add_option("--splice-masks", o->splice_masks,
+                    "share of samples that follow or precede another sample's tokens, masked in their own part, "
+                    "as a sequence's next segment or an edit with a new text is (0 to 1)")
+        ->capture_default_str();
   }
   add_mirror_option(*cmd, o->mirror);
   cmd->add_option("--note", o->recipe_note, "free text kept in the model's recipe");

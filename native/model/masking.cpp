@@ -29,20 +29,27 @@ at::Tensor lowest(const at::Tensor& scores, const at::Tensor& counts) {
 
 // Region masks, as temporal editing sees them: for each sample drawn with probability
 // options.region_prob, a contiguous stretch of its timeline (a uniform fraction in [0.1, 0.7] of
-// its n_b tokens, at a uniform start) of both persons (half the time) or of one of them; the
-// rest of the sample is context. real [B, 2n] bool, lengths [B] -> region [B, 2n] bool and
-// whether each sample uses one [B] bool. Draws nothing when region_prob is 0.
+// its n_b tokens, at a uniform start) of both persons (half the time) or of one of them; with
+// probability options.reaction_prob instead, the whole timeline of one person (either, evenly),
+// as a reaction regenerates it against the other kept whole. The rest of the sample is context.
+// real [B, 2n] bool, lengths [B] -> region [B, 2n] bool and whether each sample uses one [B]
+// bool. Draws nothing when both probabilities are 0.
 std::pair<at::Tensor, at::Tensor> region_masks(const at::Tensor& real, const at::Tensor& lengths,
-                                               const at::Generator& generator, double region_prob) {
+                                               const at::Generator& generator, const MaskingOptions& options) {
   const int64_t batch = real.size(0), length = real.size(1);
   auto f64 = at::TensorOptions().dtype(at::kDouble);
-  if (region_prob <= 0.0) return {at::zeros({batch, length}, at::kBool), at::zeros({batch}, at::kBool)};
+  const double region_prob = options.region_prob, any_prob = options.region_prob + options.reaction_prob;
+  if (any_prob <= 0.0) return {at::zeros({batch, length}, at::kBool), at::zeros({batch}, at::kBool)};
   auto draws = at::rand({batch, 4}, generator, f64);  // [B, 4]: use, size, start, persons
-  auto use = draws.select(1, 0).lt(region_prob);
+  auto use = draws.select(1, 0).lt(any_prob);
+  auto reaction = draws.select(1, 0).ge(region_prob).logical_and(use);  // [B]
   auto n = lengths.to(at::kDouble);
   auto size = at::maximum((0.1 + 0.6 * draws.select(1, 1)) * n, at::ones_like(n)).round();  // [B] tokens
   auto start = (draws.select(1, 2) * (n - size + 1)).floor().clamp_min(0);                 // [B]
-  auto who = draws.select(1, 3);  // < 0.5 both, < 0.75 person 1 only, else person 2 only
+  size = at::where(reaction, n, size);
+  start = at::where(reaction, at::zeros_like(start), start);
+  // < 0.5 both, < 0.75 person 1 only, else person 2 only; a reaction: < 0.5 person 1, else person 2
+  auto who = at::where(reaction, 0.5 + 0.5 * draws.select(1, 3), draws.select(1, 3));
   auto position = at::arange(length, f64);                                                    // [2n]
   auto t = (position / 2).floor().unsqueeze(0);                                                // [1, 2n] time step
   auto person = at::fmod(position, 2.0).unsqueeze(0);                                          // [1, 2n] 0 or 1
@@ -70,6 +77,10 @@ void MaskingOptions::validate() const {
   if (!(region_prob >= 0.0 && region_prob <= 1.0)) {
     throw InvalidArgument("masking options: region_prob = " + std::to_string(region_prob) + " is outside [0, 1]");
   }
+  if (!(reaction_prob >= 0.0 && region_prob + reaction_prob <= 1.0)) {
+    throw InvalidArgument("masking options: reaction_prob = " + std::to_string(reaction_prob) +
+                          " must be >= 0 with region_prob + reaction_prob <= 1");
+  }
   bool ok = mask_prob >= 0.0 && random_prob >= 0.0 && mask_prob + random_prob <= 1.0;
   if (!ok) {
     throw InvalidArgument("masking options: mask_prob = " + std::to_string(mask_prob) + " and random_prob = " +
@@ -79,7 +90,7 @@ void MaskingOptions::validate() const {
 
 MaskedInput mask_for_training(const at::Tensor& tokens, const at::Tensor& lengths, int64_t n_codes,
                               const at::Generator& generator, const MaskingOptions& options,
-                              const at::Tensor& tau) {
+                              const at::Tensor& tau, const at::Tensor& given_region) {
   options.validate();
   if (n_codes < 2) throw InvalidArgument("n_codes must be >= 2, got " + std::to_string(n_codes));
   expect_tokens(tokens, "tokens");
@@ -103,7 +114,14 @@ MaskedInput mask_for_training(const at::Tensor& tokens, const at::Tensor& length
     times = at::rand({batch}, generator, at::TensorOptions().dtype(at::kDouble));  // [B] ~ U(0, 1)
   }
   auto counts = mask_counts(times, lengths);  // [B]
-  auto [region, in_region] = region_masks(real, lengths, generator, options.region_prob);  // [B, 2n], [B]
+  auto [region, in_region] = region_masks(real, lengths, generator, options);  // [B, 2n], [B]
+  if (given_region.defined()) {
+    expect_shape(given_region, {batch, length}, "given_region");
+    auto given = given_region.to(at::kBool).logical_and(real);
+    auto has = given.any(1);  // [B]
+    region = at::where(has.unsqueeze(1), given, region);
+    in_region = in_region.logical_or(has);
+  }
   // A region sample selects its share gamma(tau) of the region's positions, never the context.
   auto region_real = region.sum(1).to(at::kDouble);
   auto region_counts = at::minimum((cosine_schedule(times) * region_real).round().clamp_min(1.0), region_real).to(at::kLong);

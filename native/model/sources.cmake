@@ -6,6 +6,7 @@ set(HITMM_MODEL_SOURCES
   model/interactive_attention.cpp
   model/tmt_config.cpp
   model/masking.cpp
+  model/transition_splice.cpp
   model/cfg.cpp
   model/tmt.cpp
   model/trt.cpp

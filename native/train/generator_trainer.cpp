@@ -11,6 +11,7 @@
 #include "hitmm/model/cfg.h"
 #include "hitmm/model/crossover.h"
 #include "hitmm/model/masking.h"
+#include "hitmm/model/transition_splice.h"
 #include "hitmm/model/stage_files.h"
 #include "hitmm/core/atomic_file.h"
 #include "hitmm/core/file_limits.h"
@@ -162,10 +163,13 @@ Stage tmt_stage(const GeneratorTrainOptions& o, const TokenDataset& data, int64_
   const bool unroll = o.step_unroll;
   MaskingOptions masking;
   masking.region_prob = o.region_masks;
-  s.loss = [text, frozen, tmt, config, unroll, masking](const MotionTokenBatch& b, at::Generator& gen,
-                                                        const Rows& rows) mutable {
-    auto all_base = b.tokens.select(2, 0);  // [B, 2n]
-    auto all_masked = mask_for_training(all_base, b.lengths, config.n_codes, gen, masking);  // drawn for the whole batch
+  masking.reaction_prob = o.reaction_masks;
+  const double splice = o.splice_masks;
+  s.loss = [text, frozen, tmt, config, unroll, masking, splice](const MotionTokenBatch& b, at::Generator& gen,
+                                                                const Rows& rows) mutable {
+    auto spliced = splice_transitions(b.tokens.select(2, 0), b.lengths, b.swap, gen, splice);  // drawn for the whole batch
+    auto all_base = spliced.tokens;  // [B, 2n]
+    auto all_masked = mask_for_training(all_base, b.lengths, config.n_codes, gen, masking, {}, spliced.region);
     auto drop = rows(sample_cond_drop(all_base.size(0), config.cond_drop_prob, gen));
     auto masked = rows(all_masked);
     auto base = rows(all_base), lengths = rows(b.lengths), swap = rows(b.swap);  // [B_r, ...]
@@ -289,6 +293,8 @@ Json run_identity(const GeneratorTrainOptions& o) {
   if (!o.init_from.empty()) id["init_from"] = o.init_from;
   if (o.freeze_text) id["freeze_text"] = true;
   if (o.region_masks > 0) id["region_masks"] = o.region_masks;
+  if (o.reaction_masks > 0) id["reaction_masks"] = o.reaction_masks;
+  if (o.splice_masks > 0) id["splice_masks"] = o.splice_masks;
   // Runs from before the policy mirrored every clip; their identity has no field.
   if (o.mirror != MirrorPolicy::all) id["mirror"] = mirror_policy_name(o.mirror);
   return id;
@@ -354,6 +360,12 @@ void GeneratorTrainOptions::validate() const {
   if (crop_tokens < 0) throw InvalidArgument("--crop-tokens must be >= 0 (0 = whole clips)");
   if (!(region_masks >= 0 && region_masks <= 1)) throw InvalidArgument("--region-masks must be in [0, 1]");
   if (region_masks > 0 && stage != GeneratorStage::tmt) throw InvalidArgument("--region-masks: only for tmt");
+  if (!(reaction_masks >= 0 && region_masks + reaction_masks <= 1)) {
+    throw InvalidArgument("--reaction-masks must be >= 0 with --region-masks + --reaction-masks <= 1");
+  }
+  if (reaction_masks > 0 && stage != GeneratorStage::tmt) throw InvalidArgument("--reaction-masks: only for tmt");
+  if (!(splice_masks >= 0 && splice_masks <= 1)) throw InvalidArgument("--splice-masks must be in [0, 1]");
+  if (splice_masks > 0 && stage != GeneratorStage::tmt) throw InvalidArgument("--splice-masks: only for tmt");
   if (freeze_text && (stage != GeneratorStage::tmt || init_from.empty())) {
     throw InvalidArgument("--freeze-text: only for tmt, with --init (the text encoder to keep)");
   }

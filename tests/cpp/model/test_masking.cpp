@@ -87,6 +87,33 @@ TEST(Masking, RegionMasksSelectOneContiguousStretch) {
   EXPECT_THROW(bad.validate(), InvalidArgument);
 }
 
+// Reaction masks regenerate one person against the other kept whole: at tau = 0 every real
+// position of one person (either, about evenly) is selected and none of the other's; pads never.
+TEST(Masking, ReactionMasksSelectOnePersonsWholeTimeline) {
+  auto tokens = random_tokens(400, 40, 8);
+  auto lengths = torch::randint(1, 21, {400}, seeded_generator(3), torch::kLong);
+  MaskingOptions reactions;
+  reactions.reaction_prob = 1.0;
+  auto gen = seeded_generator(5);
+  auto masked = mask_for_training(tokens, lengths, n_codes, gen, reactions, torch::zeros({400}, torch::kDouble));
+  int second = 0;
+  for (int64_t b = 0; b < 400; ++b) {
+    const int64_t n = lengths[b].item<int64_t>();
+    auto sel = masked.selected[b].view({20, 2});  // [time, person]
+    const bool p1 = sel.select(1, 0).any().item<bool>();
+    auto mine = sel.select(1, p1 ? 0 : 1), other = sel.select(1, p1 ? 1 : 0);
+    EXPECT_EQ(mine.slice(0, 0, n).sum().item<int64_t>(), n) << "the whole timeline of one person";
+    EXPECT_FALSE(mine.slice(0, n, 20).any().item<bool>()) << "never a pad";
+    EXPECT_FALSE(other.any().item<bool>()) << "the other person stays context";
+    second += p1 ? 0 : 1;
+  }
+  EXPECT_NEAR(second / 400.0, 0.5, 0.1);
+  MaskingOptions bad;
+  bad.region_prob = 0.6;
+  bad.reaction_prob = 0.5;
+  EXPECT_THROW(bad.validate(), InvalidArgument);
+}
+
 TEST(Masking, DeterministicUnderASeed) {
   auto tokens = random_tokens(4, 20, 5);
   auto lengths = longs({10, 4, 7, 1});

@@ -3,6 +3,7 @@ add_executable(hitmm_model_tests
   cpp/model/test_crossover.cpp
   cpp/model/test_identity_pe.cpp
   cpp/model/test_masking.cpp
+  cpp/model/test_transition_splice.cpp
   cpp/model/test_cfg.cpp
   cpp/model/test_tmt.cpp
   cpp/model/test_trt.cpp

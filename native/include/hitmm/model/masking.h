@@ -13,7 +13,9 @@
 // the generator passed in.
 // With region_prob > 0 a sample is, with that probability, masked as an edit is: only inside a
 // contiguous stretch of its timeline (10-70% of it), of both persons or of one, selecting
-// max(1, round(gamma * m)) of the m region positions; the rest stays as context.
+// max(1, round(gamma * m)) of the m region positions; the rest stays as context. With
+// reaction_prob > 0 a sample is, with that probability, masked as a reaction is: the region is one
+// person's whole timeline, the other person is context.
 #pragma once
 #include <ATen/core/Generator.h>
 #include <ATen/core/Tensor.h>
@@ -36,6 +38,7 @@ struct MaskingOptions {
   double mask_prob = 0.8;    // selected -> [MASK]
   double random_prob = 0.1;  // selected -> random code; the rest are kept
   double region_prob = 0.0;  // a sample masks only inside a contiguous time region (editing's masks)
+  double reaction_prob = 0.0;  // a sample masks one person's whole timeline (a reaction's masks)
   void validate() const;
 };
 
@@ -52,10 +55,11 @@ struct MaskedInput {
 
 // tokens [B, 2n] int64 with codes in [0, n_codes) at real positions (pads are ignored),
 // lengths [B] int64 per-person lengths n_b in [1, n]. tau [B] float in [0, 1] overrides the
-// sampled schedule times (undefined = sample them).
+// sampled schedule times (undefined = sample them). given_region [B, 2n] bool (optional, e.g.
+// transition_splice.h): a row with a true position is masked only inside it, whatever was drawn.
 MaskedInput mask_for_training(const at::Tensor& tokens, const at::Tensor& lengths, int64_t n_codes,
                               const at::Generator& generator, const MaskingOptions& options = {},
-                              const at::Tensor& tau = at::Tensor());
+                              const at::Tensor& tau = at::Tensor(), const at::Tensor& given_region = at::Tensor());
 
 // Step-unroll masking: take the first pass's predictions and build the second-pass input.
 //   predicted = argmax(logits) at the selected positions (unselected positions keep their token)

@@ -50,6 +50,10 @@ struct GeneratorTrainOptions {
   int64_t crop_tokens = 40;         // tmt / trt: random windows of at most this many tokens per person
   double region_masks = 0.0;        // tmt: share of samples masked only inside a time region, as
                                     // editing masks them (masking.h region_prob)
+  double reaction_masks = 0.0;      // tmt: share of samples masking one person's whole timeline,
+                                    // as a reaction does (masking.h reaction_prob)
+  double splice_masks = 0.0;        // tmt: share of samples spliced after or before another
+                                    // sample's tokens, masked in their own part (transition_splice.h)
   MirrorPolicy mirror = MirrorPolicy::sided;  // which clips are also trained mirrored (augment.h)
   std::string recipe_note;          // free text kept in the manifest's recipe
   std::string text_config;          // tmt: a TextEncoderConfig JSON file (empty: the default sizes)

@@ -1,0 +1,50 @@
+#include "hitmm/model/transition_splice.h"
+
+#include <ATen/ATen.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "hitmm/core/errors.h"
+#include "hitmm/core/tensor_checks.h"
+#include "hitmm/model/crossover.h"
+
+namespace hitmm {
+
+SplicedTokens splice_transitions(const at::Tensor& tokens, const at::Tensor& lengths, const at::Tensor& swap,
+                                 const at::Generator& generator, double prob) {
+  if (!tokens.defined() || tokens.scalar_type() != at::kLong || tokens.dim() != 2 || tokens.size(1) % 2 != 0) {
+    throw InvalidArgument("tokens must be an int64 tensor of shape [B, 2n], got " + shape_string(tokens));
+  }
+  if (!(prob >= 0.0 && prob <= 1.0)) throw InvalidArgument("splice probability must be in [0, 1], got " + std::to_string(prob));
+  const int64_t batch = tokens.size(0), length = tokens.size(1);
+  expect_lengths(lengths, batch, length / 2);
+  SplicedTokens out{tokens.clone(), at::zeros({batch, length}, at::kBool)};
+  if (prob <= 0.0 || batch < 2) return out;
+  auto draws = at::rand({batch, 3}, generator, at::TensorOptions().dtype(at::kDouble));  // [B, 3]: use, size, side
+  auto d = draws.accessor<double, 2>();
+  auto n = lengths.accessor<int64_t, 1>();
+  auto order = swap.defined() ? swap.to(at::kBool) : at::zeros({batch}, at::kBool);
+  auto o = order.accessor<bool, 1>();
+  for (int64_t i = 0; i < batch; ++i) {
+    if (d[i][0] >= prob || n[i] < 2) continue;
+    int64_t j = (i + 1) % batch;
+    while (j != i && o[j] != o[i]) j = (j + 1) % batch;
+    if (j == i) continue;
+    const int64_t c = std::min({std::max<int64_t>(1, std::llround((0.15 + 0.35 * d[i][1]) * n[i])), n[i] - 1, n[j]});
+    const int64_t own = n[i] - c;
+    auto row = out.tokens[i];
+    if (d[i][2] < 0.5) {  // the other sample's last c tokens, then the start of this one
+      row.slice(0, 0, 2 * c).copy_(tokens[j].slice(0, 2 * (n[j] - c), 2 * n[j]));
+      row.slice(0, 2 * c, 2 * n[i]).copy_(tokens[i].slice(0, 0, 2 * own));
+      out.region[i].slice(0, 2 * c, 2 * n[i]).fill_(true);
+    } else {  // the end of this one, then the other sample's first c tokens
+      row.slice(0, 0, 2 * own).copy_(tokens[i].slice(0, 2 * c, 2 * n[i]));
+      row.slice(0, 2 * own, 2 * n[i]).copy_(tokens[j].slice(0, 0, 2 * c));
+      out.region[i].slice(0, 0, 2 * own).fill_(true);
+    }
+  }
+  return out;
+}
+
+}  // namespace hitmm
