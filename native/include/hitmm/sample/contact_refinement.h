@@ -41,7 +41,7 @@ struct RefineOptions {
   double max_root_shift_m = 0.10;   // per person, toward the other, for a contact
   double trunk_clearance_m = 0.20;  // trunk joints of the two persons are kept this far apart
   int64_t foot_release_frames = 6;  // a locked foot returns to its motion over these frames
-  double max_foot_drift_m = 0.15;   // a locked foot is held until the motion puts it this far
+  double max_foot_drift_m = 0.20;   // a locked foot is held until the motion puts it this far
                                     // away, then planted anew there in a short lifted step: the
                                     // lock removes sliding, not a step whose flag stayed on (0: no
                                     // foot lock)
