@@ -266,12 +266,7 @@ int64_t lock_feet(Body& b, const at::Tensor& contacts, const std::vector<double>
       if (refine::norm(oa) <= 0 && refine::norm(of) <= 0) continue;
       const V3 foot_goal = b.pos(t, foot.joint) + of;
       b.reach(t, ankle.hip, ankle.knee, ankle.joint, b.pos(t, ankle.joint) + oa, facing(b, t));
-      if (refine::norm(of) > 0) {
-        // The ankle turns the foot toward its goal; the foot joint (a leaf) is then put on it, as
-        // the decoded bone from ankle to foot changes its length by a millimetre from frame to frame.
-        b.aim(t, ankle.joint, foot.joint, foot_goal);
-        b.pos(t, foot.joint) = foot_goal;
-      }
+      if (refine::norm(of) > 0) b.aim(t, ankle.joint, foot.joint, foot_goal);
       acted = true;
     }
     n_locked += acted;

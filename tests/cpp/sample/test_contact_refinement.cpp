@@ -256,28 +256,6 @@ TEST(ContactRefinement, AFootWhoseMotionSlidesUnderItsFlagStepsInsteadOfSkating)
   expect_consistent_rotations(y);
 }
 
-// A planted foot whose decoded bone from the ankle changes length by a millimetre from frame to
-// frame (generated joints are not rigid) stays exactly where it is held, not where the bone's
-// length would put it; its ankle stays held too.
-TEST(ContactRefinement, AHeldFootStaysPutWhenItsDecodedBoneChangesLength) {
-  auto x = pair(standing(0, false, 0, 0, 0), standing(0, false, 0, 2.0, 0));
-  for (int64_t t = 0; t < kFrames; ++t) {
-    auto bone = x.joints[0][t][l_foot] - x.joints[0][t][l_ankle];
-    x.joints[0][t][l_foot] += bone * (t % 2 == 0 ? 0.01 : -0.01);  // about 1 mm longer, then shorter
-  }
-  x.contacts[0].slice(0, 10, 70).select(1, 0).fill_(1);  // l_ankle and l_foot flagged on frames 10-69
-  x.contacts[0].slice(0, 10, 70).select(1, 1).fill_(1);
-  const auto y = refine_contacts(x, {});
-  for (int64_t t = 11; t < 70; ++t) {
-    for (int joint : {l_ankle, l_foot}) {
-      auto d = y.joints[0][t + 1][joint] - y.joints[0][t][joint];
-      EXPECT_LT(d.norm().item<double>(), 1e-4) << "joint " << joint << " frame " << t;
-    }
-  }
-  auto moved = x.joints[0][41][l_foot] - x.joints[0][40][l_foot];
-  EXPECT_GT(moved.norm().item<double>(), 1e-3) << "the motion's foot does move";
-}
-
 double closest_trunks(const Interaction& x, int64_t t) {
   auto idx = torch::tensor({0, 3, 6, 9, 12, 15});
   return torch::cdist(x.joints[0][t].index_select(0, idx), x.joints[1][t].index_select(0, idx)).min().item<double>();
