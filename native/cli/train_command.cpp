@@ -117,6 +117,10 @@ void add_generator_stage(CLI::App& train, GeneratorStage stage, const std::strin
                     "share of samples that follow or precede another sample's tokens, masked in their own part, "
                     "as a sequence's next segment or an edit with a new text is (0 to 1)")
         ->capture_default_str();
+    cmd->add_option("--partner-swaps", o->partner_swaps,
+                    "share of samples whose other person comes from another sample, a stretch of one person masked, "
+                    "as a one-person edit with a new text meets a partner doing another kind (0 to 1)")
+        ->capture_default_str();
   }
   add_mirror_option(*cmd, o->mirror);
   cmd->add_option("--note", o->recipe_note, "free text kept in the model's recipe");

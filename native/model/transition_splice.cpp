@@ -11,14 +11,22 @@
 
 namespace hitmm {
 
-SplicedTokens splice_transitions(const at::Tensor& tokens, const at::Tensor& lengths, const at::Tensor& swap,
-                                 const at::Generator& generator, double prob) {
+namespace {
+
+void check_arguments(const at::Tensor& tokens, const at::Tensor& lengths, double prob) {
   if (!tokens.defined() || tokens.scalar_type() != at::kLong || tokens.dim() != 2 || tokens.size(1) % 2 != 0) {
     throw InvalidArgument("tokens must be an int64 tensor of shape [B, 2n], got " + shape_string(tokens));
   }
   if (!(prob >= 0.0 && prob <= 1.0)) throw InvalidArgument("splice probability must be in [0, 1], got " + std::to_string(prob));
+  expect_lengths(lengths, tokens.size(0), tokens.size(1) / 2);
+}
+
+}  // namespace
+
+SplicedTokens splice_transitions(const at::Tensor& tokens, const at::Tensor& lengths, const at::Tensor& swap,
+                                 const at::Generator& generator, double prob) {
+  check_arguments(tokens, lengths, prob);
   const int64_t batch = tokens.size(0), length = tokens.size(1);
-  expect_lengths(lengths, batch, length / 2);
   SplicedTokens out{tokens.clone(), at::zeros({batch, length}, at::kBool)};
   if (prob <= 0.0 || batch < 2) return out;
   auto draws = at::rand({batch, 3}, generator, at::TensorOptions().dtype(at::kDouble));  // [B, 3]: use, size, side
@@ -43,6 +51,32 @@ SplicedTokens splice_transitions(const at::Tensor& tokens, const at::Tensor& len
       row.slice(0, 2 * own, 2 * n[i]).copy_(tokens[j].slice(0, 0, 2 * c));
       out.region[i].slice(0, 0, 2 * own).fill_(true);
     }
+  }
+  return out;
+}
+
+SplicedTokens swap_partners(const at::Tensor& tokens, const at::Tensor& lengths, const at::Tensor& swap,
+                            const at::Generator& generator, double prob) {
+  check_arguments(tokens, lengths, prob);
+  const int64_t batch = tokens.size(0), length = tokens.size(1);
+  SplicedTokens out{tokens.clone(), at::zeros({batch, length}, at::kBool)};
+  if (prob <= 0.0 || batch < 2) return out;
+  auto draws = at::rand({batch, 4}, generator, at::TensorOptions().dtype(at::kDouble));  // [B, 4]: use, person, size, start
+  auto d = draws.accessor<double, 2>();
+  auto n = lengths.accessor<int64_t, 1>();
+  auto order = swap.defined() ? swap.to(at::kBool) : at::zeros({batch}, at::kBool);
+  auto o = order.accessor<bool, 1>();
+  for (int64_t i = 0; i < batch; ++i) {
+    if (d[i][0] >= prob) continue;
+    int64_t j = (i + 1) % batch;
+    while (j != i && (o[j] != o[i] || n[j] < n[i])) j = (j + 1) % batch;
+    if (j == i) continue;
+    const int64_t kept = d[i][1] < 0.5 ? 0 : 1, other = 1 - kept;  // places on the timeline
+    const int64_t size = std::clamp<int64_t>(std::llround((0.3 + 0.7 * d[i][2]) * n[i]), 1, n[i]);
+    const int64_t start = std::min<int64_t>(n[i] - size, static_cast<int64_t>(d[i][3] * static_cast<double>(n[i] - size + 1)));
+    auto row = out.tokens[i].slice(0, 0, 2 * n[i]).view({n[i], 2});  // [time, place]
+    row.select(1, other).copy_(tokens[j].slice(0, 0, 2 * n[i]).view({n[i], 2}).select(1, other));
+    out.region[i].slice(0, 0, 2 * n[i]).view({n[i], 2}).select(1, kept).slice(0, start, start + size).fill_(true);
   }
   return out;
 }

@@ -164,12 +164,16 @@ Stage tmt_stage(const GeneratorTrainOptions& o, const TokenDataset& data, int64_
   MaskingOptions masking;
   masking.region_prob = o.region_masks;
   masking.reaction_prob = o.reaction_masks;
-  const double splice = o.splice_masks;
-  s.loss = [text, frozen, tmt, config, unroll, masking, splice](const MotionTokenBatch& b, at::Generator& gen,
-                                                                const Rows& rows) mutable {
-    auto spliced = splice_transitions(b.tokens.select(2, 0), b.lengths, b.swap, gen, splice);  // drawn for the whole batch
-    auto all_base = spliced.tokens;  // [B, 2n]
-    auto all_masked = mask_for_training(all_base, b.lengths, config.n_codes, gen, masking, {}, spliced.region);
+  const double splice = o.splice_masks, partners = o.partner_swaps;
+  s.loss = [text, frozen, tmt, config, unroll, masking, splice, partners](const MotionTokenBatch& b, at::Generator& gen,
+                                                                          const Rows& rows) mutable {
+    // Drawn for the whole batch: splices first, partner swaps on the rows not spliced.
+    auto spliced = splice_transitions(b.tokens.select(2, 0), b.lengths, b.swap, gen, splice);
+    auto partnered = swap_partners(spliced.tokens, b.lengths, b.swap, gen, partners);
+    auto was_spliced = spliced.region.any(1, /*keepdim=*/true);                  // [B, 1]
+    auto all_base = at::where(was_spliced, spliced.tokens, partnered.tokens);    // [B, 2n]
+    auto region = at::where(was_spliced, spliced.region, partnered.region);      // [B, 2n]
+    auto all_masked = mask_for_training(all_base, b.lengths, config.n_codes, gen, masking, {}, region);
     auto drop = rows(sample_cond_drop(all_base.size(0), config.cond_drop_prob, gen));
     auto masked = rows(all_masked);
     auto base = rows(all_base), lengths = rows(b.lengths), swap = rows(b.swap);  // [B_r, ...]
@@ -295,6 +299,7 @@ Json run_identity(const GeneratorTrainOptions& o) {
   if (o.region_masks > 0) id["region_masks"] = o.region_masks;
   if (o.reaction_masks > 0) id["reaction_masks"] = o.reaction_masks;
   if (o.splice_masks > 0) id["splice_masks"] = o.splice_masks;
+  if (o.partner_swaps > 0) id["partner_swaps"] = o.partner_swaps;
   // Runs from before the policy mirrored every clip; their identity has no field.
   if (o.mirror != MirrorPolicy::all) id["mirror"] = mirror_policy_name(o.mirror);
   return id;
@@ -366,6 +371,8 @@ void GeneratorTrainOptions::validate() const {
   if (reaction_masks > 0 && stage != GeneratorStage::tmt) throw InvalidArgument("--reaction-masks: only for tmt");
   if (!(splice_masks >= 0 && splice_masks <= 1)) throw InvalidArgument("--splice-masks must be in [0, 1]");
   if (splice_masks > 0 && stage != GeneratorStage::tmt) throw InvalidArgument("--splice-masks: only for tmt");
+  if (!(partner_swaps >= 0 && partner_swaps <= 1)) throw InvalidArgument("--partner-swaps must be in [0, 1]");
+  if (partner_swaps > 0 && stage != GeneratorStage::tmt) throw InvalidArgument("--partner-swaps: only for tmt");
   if (freeze_text && (stage != GeneratorStage::tmt || init_from.empty())) {
     throw InvalidArgument("--freeze-text: only for tmt, with --init (the text encoder to keep)");
   }

@@ -56,6 +56,46 @@ TEST(TransitionSplice, ARowBecomesAnotherRowsTokensThenItsOwnAndOnlyItsOwnPartIs
   EXPECT_GT(prefixes, 16);
 }
 
+// A partner swap keeps one place on the timeline of the row and takes the other place's tokens
+// from one other row of the same person order and at least its length (its first tokens); the
+// region is one contiguous stretch of the kept place only.
+TEST(TransitionSplice, APartnerSwapKeepsOnePersonAndTakesTheOtherFromAnotherRow) {
+  const int64_t B = 64, n = 30;
+  auto tokens = labelled_tokens(B, 2 * n);
+  auto lengths = torch::randint(4, n + 1, {B}, seeded_generator(2), torch::kLong);
+  auto swap = torch::rand({B}, seeded_generator(3)).lt(0.5);
+  auto gen = seeded_generator(7);
+  auto out = swap_partners(tokens, lengths, swap, gen, 1.0);
+  int swapped = 0, second_kept = 0;
+  for (int64_t i = 0; i < B; ++i) {
+    const int64_t len = lengths[i].item<int64_t>();
+    auto row = out.tokens[i].slice(0, 0, 2 * len).view({len, 2});  // [time, place]
+    auto region = out.region[i].slice(0, 0, 2 * len).view({len, 2});
+    EXPECT_FALSE(out.region[i].slice(0, 2 * len).any().item<bool>());
+    if (!region.any().item<bool>()) {
+      EXPECT_TRUE(torch::equal(out.tokens[i], tokens[i])) << "a row left alone is as it was";
+      continue;
+    }
+    ++swapped;
+    const int64_t kept = region.select(1, 0).any().item<bool>() ? 0 : 1, other = 1 - kept;
+    EXPECT_FALSE(region.select(1, other).any().item<bool>()) << "row " << i;
+    EXPECT_TRUE(torch::equal(row.select(1, kept), tokens[i].slice(0, 0, 2 * len).view({len, 2}).select(1, kept)));
+    const int64_t j = row[0][other].item<int64_t>() / 1000;
+    EXPECT_NE(j, i);
+    EXPECT_EQ(swap[j].item<bool>(), swap[i].item<bool>());
+    EXPECT_GE(lengths[j].item<int64_t>(), len);
+    EXPECT_TRUE(torch::equal(row.select(1, other), tokens[j].slice(0, 0, 2 * len).view({len, 2}).select(1, other)));
+    auto times = region.select(1, kept).nonzero().view(-1);
+    const int64_t first = times.min().item<int64_t>(), last = times.max().item<int64_t>();
+    EXPECT_EQ(last - first + 1, times.numel()) << "one contiguous stretch";
+    EXPECT_GE(times.numel(), std::max<int64_t>(1, static_cast<int64_t>(0.3 * len) - 1));
+    second_kept += kept;
+  }
+  EXPECT_GT(swapped, 48);
+  EXPECT_GT(second_kept, swapped / 4);
+  EXPECT_LT(second_kept, 3 * swapped / 4);
+}
+
 // With probability 0 nothing changes and nothing is drawn; the region then leaves the drawn masks alone.
 TEST(TransitionSplice, OffChangesNothingAndMasksStayAsDrawn) {
   auto tokens = torch::randint(32, {8, 20}, seeded_generator(1), torch::kLong);
@@ -64,6 +104,9 @@ TEST(TransitionSplice, OffChangesNothingAndMasksStayAsDrawn) {
   auto out = splice_transitions(tokens, lengths, {}, g1, 0.0);
   EXPECT_TRUE(torch::equal(out.tokens, tokens));
   EXPECT_FALSE(out.region.any().item<bool>());
+  auto partners = swap_partners(tokens, lengths, {}, g1, 0.0);
+  EXPECT_TRUE(torch::equal(partners.tokens, tokens));
+  EXPECT_FALSE(partners.region.any().item<bool>());
   auto a = mask_for_training(tokens, lengths, 32, g1, {}, {}, out.region);
   auto b = mask_for_training(tokens, lengths, 32, g2);
   EXPECT_TRUE(torch::equal(a.selected, b.selected));

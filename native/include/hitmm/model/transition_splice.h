@@ -26,4 +26,13 @@ struct SplicedTokens {
 SplicedTokens splice_transitions(const at::Tensor& tokens, const at::Tensor& lengths, const at::Tensor& swap,
                                  const at::Generator& generator, double prob);
 
+// Partner swaps, as a one-person edit with a new text sees it (the kept other person does another
+// kind): a sample drawn (probability `prob`) keeps one person's tokens (either, evenly) and takes
+// the other person's from another sample (the next row with the same person order and at least its
+// length: that row's first n_i tokens of the same place on the timeline); the region is a stretch of
+// the kept person (a uniform 30-100% of n_i, at a uniform start), which its own caption describes.
+// Rows not drawn, or without such a row, come back as they are with an all-false region.
+SplicedTokens swap_partners(const at::Tensor& tokens, const at::Tensor& lengths, const at::Tensor& swap,
+                            const at::Generator& generator, double prob);
+
 }  // namespace hitmm

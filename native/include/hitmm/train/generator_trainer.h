@@ -54,6 +54,8 @@ struct GeneratorTrainOptions {
                                     // as a reaction does (masking.h reaction_prob)
   double splice_masks = 0.0;        // tmt: share of samples spliced after or before another
                                     // sample's tokens, masked in their own part (transition_splice.h)
+  double partner_swaps = 0.0;       // tmt: share of samples whose other person comes from another
+                                    // sample, one person's stretch masked (transition_splice.h)
   MirrorPolicy mirror = MirrorPolicy::sided;  // which clips are also trained mirrored (augment.h)
   std::string recipe_note;          // free text kept in the manifest's recipe
   std::string text_config;          // tmt: a TextEncoderConfig JSON file (empty: the default sizes)
