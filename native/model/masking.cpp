@@ -8,18 +8,13 @@
 #include "hitmm/model/crossover.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/core/tensor_checks.h"
+#include "model_checks.h"
 
 namespace hitmm {
 
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
-
-void expect_tokens(const at::Tensor& tokens, const std::string& name) {
-  if (!tokens.defined() || tokens.scalar_type() != at::kLong || tokens.dim() != 2 || tokens.size(1) % 2 != 0) {
-    throw InvalidArgument(name + " must be an int64 tensor of shape [B, 2n], got " + shape_string(tokens));
-  }
-}
 
 // Per row, true at the `counts` positions with the lowest score: scores [B, L], counts [B].
 at::Tensor lowest(const at::Tensor& scores, const at::Tensor& counts) {

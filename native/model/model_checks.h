@@ -15,6 +15,13 @@ inline void expect_cond(const at::Tensor& cond, int64_t batch, int64_t cond_dim)
   expect_finite(cond, "cond");
 }
 
+// An interleaved token sequence: int64 [B, 2n].
+inline void expect_tokens(const at::Tensor& tokens, const std::string& name) {
+  if (!tokens.defined() || tokens.scalar_type() != at::kLong || tokens.dim() != 2 || tokens.size(1) % 2 != 0) {
+    throw InvalidArgument(name + " must be an int64 tensor of shape [B, 2n], got " + shape_string(tokens));
+  }
+}
+
 inline void expect_range(const at::Tensor& values, int64_t lo, int64_t hi, const std::string& name) {
   if (values.numel() == 0) return;
   const int64_t min = values.min().item<int64_t>(), max = values.max().item<int64_t>();

@@ -8,24 +8,35 @@
 #include "hitmm/core/errors.h"
 #include "hitmm/core/tensor_checks.h"
 #include "hitmm/model/crossover.h"
+#include "model_checks.h"
 
 namespace hitmm {
 
 namespace {
 
-void check_arguments(const at::Tensor& tokens, const at::Tensor& lengths, double prob) {
-  if (!tokens.defined() || tokens.scalar_type() != at::kLong || tokens.dim() != 2 || tokens.size(1) % 2 != 0) {
-    throw InvalidArgument("tokens must be an int64 tensor of shape [B, 2n], got " + shape_string(tokens));
+void check_arguments(const at::Tensor& tokens, const at::Tensor& lengths, double prob, const char* what) {
+  expect_tokens(tokens, "tokens");
+  if (!(prob >= 0.0 && prob <= 1.0)) {
+    throw InvalidArgument(std::string(what) + " probability must be in [0, 1], got " + std::to_string(prob));
   }
-  if (!(prob >= 0.0 && prob <= 1.0)) throw InvalidArgument("splice probability must be in [0, 1], got " + std::to_string(prob));
   expect_lengths(lengths, tokens.size(0), tokens.size(1) / 2);
+}
+
+// The row that lends row i its tokens: the next one (cyclically) with the same person order and at
+// least min_length tokens per person; i itself when there is none. order [B] bool, n [B] lengths.
+int64_t donor_row(int64_t i, const at::TensorAccessor<bool, 1>& order, const at::TensorAccessor<int64_t, 1>& n,
+                  int64_t min_length) {
+  const int64_t batch = n.size(0);
+  int64_t j = (i + 1) % batch;
+  while (j != i && (order[j] != order[i] || n[j] < min_length)) j = (j + 1) % batch;
+  return j;
 }
 
 }  // namespace
 
 SplicedTokens splice_transitions(const at::Tensor& tokens, const at::Tensor& lengths, const at::Tensor& swap,
                                  const at::Generator& generator, double prob) {
-  check_arguments(tokens, lengths, prob);
+  check_arguments(tokens, lengths, prob, "splice");
   const int64_t batch = tokens.size(0), length = tokens.size(1);
   SplicedTokens out{tokens.clone(), at::zeros({batch, length}, at::kBool)};
   if (prob <= 0.0 || batch < 2) return out;
@@ -36,8 +47,7 @@ SplicedTokens splice_transitions(const at::Tensor& tokens, const at::Tensor& len
   auto o = order.accessor<bool, 1>();
   for (int64_t i = 0; i < batch; ++i) {
     if (d[i][0] >= prob || n[i] < 2) continue;
-    int64_t j = (i + 1) % batch;
-    while (j != i && o[j] != o[i]) j = (j + 1) % batch;
+    const int64_t j = donor_row(i, o, n, 1);
     if (j == i) continue;
     const int64_t c = std::min({std::max<int64_t>(1, std::llround((0.15 + 0.35 * d[i][1]) * n[i])), n[i] - 1, n[j]});
     const int64_t own = n[i] - c;
@@ -57,7 +67,7 @@ SplicedTokens splice_transitions(const at::Tensor& tokens, const at::Tensor& len
 
 SplicedTokens swap_partners(const at::Tensor& tokens, const at::Tensor& lengths, const at::Tensor& swap,
                             const at::Generator& generator, double prob) {
-  check_arguments(tokens, lengths, prob);
+  check_arguments(tokens, lengths, prob, "partner swap");
   const int64_t batch = tokens.size(0), length = tokens.size(1);
   SplicedTokens out{tokens.clone(), at::zeros({batch, length}, at::kBool)};
   if (prob <= 0.0 || batch < 2) return out;
@@ -68,8 +78,7 @@ SplicedTokens swap_partners(const at::Tensor& tokens, const at::Tensor& lengths,
   auto o = order.accessor<bool, 1>();
   for (int64_t i = 0; i < batch; ++i) {
     if (d[i][0] >= prob) continue;
-    int64_t j = (i + 1) % batch;
-    while (j != i && (o[j] != o[i] || n[j] < n[i])) j = (j + 1) % batch;
+    const int64_t j = donor_row(i, o, n, n[i]);
     if (j == i) continue;
     const int64_t kept = d[i][1] < 0.5 ? 0 : 1, other = 1 - kept;  // places on the timeline
     const int64_t size = std::clamp<int64_t>(std::llround((0.3 + 0.7 * d[i][2]) * n[i]), 1, n[i]);

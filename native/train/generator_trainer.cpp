@@ -363,16 +363,18 @@ void GeneratorTrainOptions::validate() const {
   if (checkpoint_every < 1) throw InvalidArgument("--checkpoint-every must be >= 1");
   if (max_frames < 9 || max_frames > 2001) throw InvalidArgument("--max-frames must be in [9, 2001]");
   if (crop_tokens < 0) throw InvalidArgument("--crop-tokens must be >= 0 (0 = whole clips)");
-  if (!(region_masks >= 0 && region_masks <= 1)) throw InvalidArgument("--region-masks must be in [0, 1]");
-  if (region_masks > 0 && stage != GeneratorStage::tmt) throw InvalidArgument("--region-masks: only for tmt");
+  // The TMT's shares of edit-like samples: each in [0, 1], only for the TMT.
+  auto tmt_share = [this](double share, const std::string& flag) {
+    if (!(share >= 0 && share <= 1)) throw InvalidArgument(flag + " must be in [0, 1]");
+    if (share > 0 && stage != GeneratorStage::tmt) throw InvalidArgument(flag + ": only for tmt");
+  };
+  tmt_share(region_masks, "--region-masks");
   if (!(reaction_masks >= 0 && region_masks + reaction_masks <= 1)) {
     throw InvalidArgument("--reaction-masks must be >= 0 with --region-masks + --reaction-masks <= 1");
   }
-  if (reaction_masks > 0 && stage != GeneratorStage::tmt) throw InvalidArgument("--reaction-masks: only for tmt");
-  if (!(splice_masks >= 0 && splice_masks <= 1)) throw InvalidArgument("--splice-masks must be in [0, 1]");
-  if (splice_masks > 0 && stage != GeneratorStage::tmt) throw InvalidArgument("--splice-masks: only for tmt");
-  if (!(partner_swaps >= 0 && partner_swaps <= 1)) throw InvalidArgument("--partner-swaps must be in [0, 1]");
-  if (partner_swaps > 0 && stage != GeneratorStage::tmt) throw InvalidArgument("--partner-swaps: only for tmt");
+  tmt_share(reaction_masks, "--reaction-masks");
+  tmt_share(splice_masks, "--splice-masks");
+  tmt_share(partner_swaps, "--partner-swaps");
   if (freeze_text && (stage != GeneratorStage::tmt || init_from.empty())) {
     throw InvalidArgument("--freeze-text: only for tmt, with --init (the text encoder to keep)");
   }

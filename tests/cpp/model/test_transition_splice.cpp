@@ -10,18 +10,27 @@
 namespace hitmm {
 namespace {
 
+constexpr int64_t kRows = 64, kSteps = 30;
+
 // Row b holds the codes 1000 b + position, so every spliced token tells where it came from.
 torch::Tensor labelled_tokens(int64_t batch, int64_t length) {
   return (torch::arange(batch, torch::kLong).unsqueeze(1) * 1000 + torch::arange(length, torch::kLong).unsqueeze(0));
 }
 
+// kRows labelled rows of 2 * kSteps tokens, lengths in [min_length, kSteps], random person orders.
+struct LabelledBatch {
+  torch::Tensor tokens, lengths, swap;
+};
+LabelledBatch labelled_batch(int64_t min_length) {
+  return {labelled_tokens(kRows, 2 * kSteps), torch::randint(min_length, kSteps + 1, {kRows}, seeded_generator(2), torch::kLong),
+          torch::rand({kRows}, seeded_generator(3)).lt(0.5)};
+}
+
 // A spliced row is another row's tokens of the same person order next to its own, contiguous on
 // both sides of one seam; the region is exactly its own part, both persons.
 TEST(TransitionSplice, ARowBecomesAnotherRowsTokensThenItsOwnAndOnlyItsOwnPartIsTheRegion) {
-  const int64_t B = 64, n = 30;
-  auto tokens = labelled_tokens(B, 2 * n);
-  auto lengths = torch::randint(6, n + 1, {B}, seeded_generator(2), torch::kLong);
-  auto swap = torch::rand({B}, seeded_generator(3)).lt(0.5);
+  const int64_t B = kRows;
+  const auto [tokens, lengths, swap] = labelled_batch(6);
   auto gen = seeded_generator(4);
   auto out = splice_transitions(tokens, lengths, swap, gen, 1.0);
   int suffixes = 0, prefixes = 0;
@@ -60,10 +69,8 @@ TEST(TransitionSplice, ARowBecomesAnotherRowsTokensThenItsOwnAndOnlyItsOwnPartIs
 // from one other row of the same person order and at least its length (its first tokens); the
 // region is one contiguous stretch of the kept place only.
 TEST(TransitionSplice, APartnerSwapKeepsOnePersonAndTakesTheOtherFromAnotherRow) {
-  const int64_t B = 64, n = 30;
-  auto tokens = labelled_tokens(B, 2 * n);
-  auto lengths = torch::randint(4, n + 1, {B}, seeded_generator(2), torch::kLong);
-  auto swap = torch::rand({B}, seeded_generator(3)).lt(0.5);
+  const int64_t B = kRows;
+  const auto [tokens, lengths, swap] = labelled_batch(4);
   auto gen = seeded_generator(7);
   auto out = swap_partners(tokens, lengths, swap, gen, 1.0);
   int swapped = 0, second_kept = 0;
