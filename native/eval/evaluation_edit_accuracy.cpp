@@ -18,6 +18,7 @@
 #include "evaluation_phases.h"
 #include "hitmm/eval/metrics.h"
 #include "hitmm/motion/interaction.h"
+#include "hitmm/sample/edit_roles.h"
 
 namespace hitmm::evaluation {
 
@@ -74,17 +75,25 @@ struct ContactCount {
 };
 
 // The defining actions of the new kind, counted per person; read for the edited persons (both,
-// or person 2 alone).
+// or person 2 alone). A person is graded by the role it plays: the persons trade roles when the
+// edit's text makes person 2 the active one (edit_roles.h), person 2 then graded by spec 0.
 struct ActionCount {
   std::array<int64_t, 2> gradings{}, happened{};
-  void add(const KindActionSpecs* specs, const at::Tensor& joints, EditPersons persons, double fps) {
-    if (specs == nullptr) return;
-    for (int person = persons == EditPersons::both ? 0 : 1; person < 2; ++person) {
-      const auto& spec = (*specs)[static_cast<size_t>(person)];
-      if (!spec) continue;
+  std::vector<std::array<int, 2>> per_clip;  // per clip and person: -1 not graded, else 0 / 1 happened
+  void add(const KindActionSpecs* specs, const at::Tensor& joints, EditPersons persons, double fps,
+           bool traded = false) {
+    std::array<int, 2> clip{-1, -1};
+    for (int person = persons == EditPersons::both ? 0 : 1; specs != nullptr && person < 2; ++person) {
+      const int role = traded ? 1 - person : person;
+      if (!(*specs)[static_cast<size_t>(role)]) continue;
+      ActionSpec spec = *(*specs)[static_cast<size_t>(role)];
+      spec.person = person;
+      const bool done = action_happens(joints, spec, fps);
       ++gradings[person];
-      happened[person] += action_happens(joints, *spec, fps) ? 1 : 0;
+      happened[person] += done ? 1 : 0;
+      clip[static_cast<size_t>(person)] = done ? 1 : 0;
     }
+    per_clip.push_back(clip);
   }
   int64_t graded(EditPersons persons) const { return gradings[1] + (persons == EditPersons::both ? gradings[0] : 0); }
   double rate(EditPersons persons) const {
@@ -92,6 +101,22 @@ struct ActionCount {
     return n > 0 ? static_cast<double>(done) / static_cast<double>(n) : 0.0;
   }
 };
+
+// The rate at which the whole generations (both persons graded, each in its own role) did what
+// the edits were graded for: per clip, the roles the edit's persons played.
+double whole_rate_for(const ActionCount& whole, const ActionCount& edits, const std::vector<bool>& traded) {
+  int64_t n = 0, done = 0;
+  for (size_t c = 0; c < edits.per_clip.size() && c < whole.per_clip.size(); ++c) {
+    for (size_t person = 0; person < 2; ++person) {
+      if (edits.per_clip[c][person] < 0) continue;
+      const size_t role = traded[c] ? 1 - person : person;
+      if (whole.per_clip[c][role] < 0) continue;
+      ++n;
+      done += whole.per_clip[c][role];
+    }
+  }
+  return n > 0 ? static_cast<double>(done) / static_cast<double>(n) : 0.0;
+}
 
 struct Whole {
   double top3 = 0.0;
@@ -132,6 +157,7 @@ EditAccuracyRow edit_regions(const Setup& s, const EvaluationOptions& o, const P
   std::vector<at::Tensor> features;
   ContactCount contact;
   ActionCount action;
+  std::vector<bool> traded;
   double seams = 0.0;
   for (size_t c = 0; c < p.rows.size(); ++c) {
     const size_t i = s.usable[p.rows[c]];
@@ -150,7 +176,8 @@ EditAccuracyRow edit_regions(const Setup& s, const EvaluationOptions& o, const P
     const auto region = edited.joints.slice(1, first, end);  // [2, frames, 22, 3]
     features.push_back(evaluator_features(region, edited.rotations.slice(1, first, end)));
     contact.add(s.spec(p.donors[c]), region);
-    action.add(s.action(p.donors[c]), region, persons, s.pipeline.fps());
+    traded.push_back(edit_roles(eo.text).swap);
+    action.add(s.action(p.donors[c]), region, persons, s.pipeline.fps(), traded.back());
     seams += seam_ratio(edited.joints, first, end);
     row.outside_unchanged = row.outside_unchanged && same_outside(edited.joints, source.joints, first, end);
   }
@@ -161,7 +188,7 @@ EditAccuracyRow edit_regions(const Setup& s, const EvaluationOptions& o, const P
   row.whole_contact_rate = whole.contact.rate();
   row.action_gradings = action.graded(persons);
   row.action_rate = action.rate(persons);
-  row.whole_action_rate = whole.action.rate(persons);
+  row.whole_action_rate = whole_rate_for(whole.action, action, traded);
   row.seam_jerk_ratio = seams / static_cast<double>(std::max<size_t>(1, p.rows.size()));
   return row;
 }

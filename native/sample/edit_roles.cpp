@@ -44,11 +44,9 @@ int text_subject(const std::string& text) {
   return -1;
 }
 
-EditRoles edit_roles(const std::string& text, EditPersons persons) {
-  int active = text_subject(text);
-  if (active < 0) active = persons == EditPersons::second ? 1 : 0;
+EditRoles edit_roles(const std::string& text) {
   EditRoles roles;
-  roles.swap = active == 1;
+  roles.swap = text_subject(text) == 1;
   roles.text = roles.swap ? swap_person_words(text) : text;
   return roles;
 }

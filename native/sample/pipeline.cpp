@@ -311,7 +311,7 @@ GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
   // The text makes person 2 the active one: the persons trade places for the edit (person 2's
   // canonical frame, person 2 first on the timeline, as the active person is in training; a role
   // flag alone left person 2 facing as person 1 faces, turned away from person 1) and back after.
-  if (const EditRoles roles = edit_roles(o.text, o.persons); roles.swap) {
+  if (const EditRoles roles = edit_roles(o.text); roles.swap) {
     source.validate();
     EditOptions traded = o;
     traded.text = roles.text;

@@ -15,19 +15,16 @@ TEST(EditRoles, TheTextsSubjectIsTheActivePerson) {
   EXPECT_EQ(text_subject("they hug, then the second person steps back"), -1);
 }
 
-TEST(EditRoles, PersonTwoActsWhenTheTextOrTheEditMakesItTheOne) {
-  auto r = edit_roles("the second person pushes the first", EditPersons::second);
+TEST(EditRoles, PersonTwoActsOnlyWhenTheTextMakesItTheOne) {
+  auto r = edit_roles("the second person pushes the first");
   EXPECT_TRUE(r.swap);
   EXPECT_EQ(r.text, "the first person pushes the second");
-  EXPECT_TRUE(edit_roles("the second person pushes the first", EditPersons::both).swap);
-  EXPECT_TRUE(edit_roles("the second person pushes the first", EditPersons::first).swap)
-      << "person 1 regenerated as the one pushed";
-  auto waves = edit_roles("one person waves", EditPersons::second);
-  EXPECT_TRUE(waves.swap) << "only person 2 regenerated, no subject named: person 2 acts";
-  EXPECT_EQ(waves.text, "one person waves");
-  EXPECT_FALSE(edit_roles("one person waves", EditPersons::both).swap);
-  EXPECT_FALSE(edit_roles("one person waves", EditPersons::first).swap);
-  auto reaction = edit_roles("the first person pushes the second, who staggers back", EditPersons::second);
+  EXPECT_TRUE(edit_roles("Person 2 kicks person 1 with the right leg").swap);
+  auto pushes = edit_roles("one person pushes the other");
+  EXPECT_FALSE(pushes.swap) << "no subject named: person 1 stays the active one, person 2 reacts";
+  EXPECT_EQ(pushes.text, "one person pushes the other");
+  EXPECT_FALSE(edit_roles("two people hug").swap);
+  auto reaction = edit_roles("the first person pushes the second, who staggers back");
   EXPECT_FALSE(reaction.swap) << "a reaction: person 2 is regenerated in the passive role";
   EXPECT_EQ(reaction.text, "the first person pushes the second, who staggers back");
 }

@@ -1,14 +1,14 @@
 // Who acts in an edit. HiTMM's timeline has an active role (the person who initiates; the
 // captions call them "the first person") and a passive one (who reacts). An edit whose text makes
-// person 2 the active one ("the second person pushes the first", or any text when only person 2
-// is regenerated and the text names no subject) runs with the roles swapped: person 2 takes the
-// active role embedding (identity_pe.h's swap) and the text's "first" and "second" trade places,
-// so the model reads the prompt the way it was trained. The tokens are not reordered: the
-// tokenizer is shared by both persons, so only the roles move.
+// person 2 the active one ("the second person pushes the first") runs with the persons traded:
+// person 2 first on the timeline and in its own canonical frame, the text's "first" and "second"
+// swapped, so the model reads the prompt the way it was trained; they trade back after. A text
+// that names no subject ("one person pushes the other", "two people hug") keeps the roles: when
+// only person 2 is regenerated, it is the one who reacts to person 1 (the reaction a user asks
+// for when they keep person 1 and regenerate person 2 from the interaction's caption).
 #pragma once
 #include <string>
 
-#include "hitmm/sample/pipeline.h"
 
 namespace hitmm {
 
@@ -21,9 +21,8 @@ struct EditRoles {
   std::string text;   // the text as the model reads it ("first" <-> "second" when swapped)
 };
 
-// The active person: the text's subject when it names one; otherwise the edited person when only
-// one is regenerated; otherwise person 1.
-EditRoles edit_roles(const std::string& text, EditPersons persons);
+// The active person: the text's subject when it names one, otherwise person 1.
+EditRoles edit_roles(const std::string& text);
 
 // "first" <-> "second", "1" <-> "2" and "one" <-> "two" after "person", case kept.
 std::string swap_person_words(const std::string& text);

@@ -11,8 +11,8 @@
 //             exactly, inside the regenerated motion is aligned to the input at the region's
 //             borders and crossfaded (smoothstep) over edit_crossfade_frames frames, so the seams
 //             are smooth. When the text makes person 2 the one who acts ("the second person
-//             pushes the first", or any text naming no one while only person 2 is regenerated),
-//             person 2 takes the active role for the edit (edit_roles.h).
+//             pushes the first"), person 2 takes the active role for the edit (edit_roles.h); a
+//             text naming no one keeps person 1 the active one.
 //   refine:   (both, unless switched off) contact_refinement.h after the joints: contacts the
 //             motion intends are closed with two-person IK, planted feet locked, overlapping
 //             trunks pushed apart; for an edit only inside the region and only the edited persons.
