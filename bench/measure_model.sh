@@ -23,7 +23,7 @@ for part in "${parts[@]}"; do
   echo "== $part ($(date -u +%H:%M))"
   case "$part" in
     eval)  # the main tables, interaction and edit accuracy, sequences: with the contact refinement
-      "$hitmm" eval "${grade[@]}" --repetitions 5 --mm-texts 20 --mm-generations 10 --edit-clips 30 \
+      "$hitmm" eval "${grade[@]}" --repetitions 5 --mm-texts 20 --mm-generations 10 --edit-clips 30 --sequence-clips 96 \
         --edit-repetitions 2 --out $out/eval ;;
     norefine)  # the same generations without the refinement (the "without" bars)
       "$hitmm" eval "${grade[@]}" --repetitions 5 --mm-texts 0 --edit-clips 0 --sequence-clips 0 \
