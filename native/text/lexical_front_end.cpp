@@ -47,6 +47,16 @@ bool is_hyponym(const std::string& symbol) { return symbol == "~" || symbol == "
 
 bool is_number(const std::string& inflection) { return inflection.empty() || inflection == "s"; }
 
+// Whether a verb sense is of what bodies do: its lexicographer file is body (29), communication
+// (32: wave, salute, talk), competition (33), contact (35), motion (38), possession (40: give,
+// take) or social (41: greet, meet). The other verb files (change, cognition, consumption,
+// creation, emotion, perception, stative, weather) are a motion prompt's rarer reading: "strikes"
+// as "affects" (emotion), "inclines" as "tends" (stative); starting from them costs one step more.
+bool is_bodily_verb_sense(const Synset& sense) {
+  static const std::unordered_set<int64_t> files{29, 32, 33, 35, 38, 40, 41};
+  return sense.id.pos != PartOfSpeech::verb || files.count(sense.lexicographer_file) > 0;
+}
+
 // How many hypernyms up a kind of person may lie below "person" ("stranger": intruder, unwelcome
 // person, person).
 constexpr int64_t kPersonDepth = 6;
@@ -57,6 +67,12 @@ bool is_determiner(const std::string& word) {
       "a", "an", "the", "this", "that", "these", "those", "one", "another", "other", "each",
       "every", "both", "either", "neither", "some", "any", "two", "three", "several", "my",
       "your", "his", "her", "its", "our", "their", "whose"};
+  return words.count(word) > 0;
+}
+
+// Articles and possessives: never followed by a verb ("one", "other", "both" are: "the other waves").
+bool is_article(const std::string& word) {
+  static const std::unordered_set<std::string> words{"a", "an", "the", "my", "your", "his", "her", "its", "our", "their"};
   return words.count(word) > 0;
 }
 
@@ -197,7 +213,7 @@ std::string LexicalFrontEnd::person_word(const std::string& word) const {
   return "";
 }
 
-std::string LexicalFrontEnd::map_word(const std::string& word, bool after_determiner) const {
+std::string LexicalFrontEnd::map_word(const std::string& word, bool after_determiner, bool after_article) const {
   if (known_.count(word) || text_detail::is_stop_word(word)) return word;
   const auto lemmas = wordnet_->morphy(word);  // verbs first
   for (const auto& l : lemmas) {
@@ -216,8 +232,15 @@ std::string LexicalFrontEnd::map_word(const std::string& word, bool after_determ
       return !nearest.empty() && !person_word(nearest).empty() ? nearest : person;
     }
   }
-  const std::string nearest = search(lemmas);
-  return nearest.empty() ? adverb_word(lemmas) : nearest;
+  // After an article a verb is not meant ("a single high five", "a couple of steps"): its other
+  // readings, when it has any, are searched alone.
+  std::vector<Lemma> readings = lemmas;
+  if (after_article && std::any_of(lemmas.begin(), lemmas.end(), [](const Lemma& l) { return l.pos != PartOfSpeech::verb; })) {
+    readings.erase(std::remove_if(readings.begin(), readings.end(), [](const Lemma& l) { return l.pos == PartOfSpeech::verb; }),
+                   readings.end());
+  }
+  const std::string nearest = search(readings);
+  return nearest.empty() ? adverb_word(readings) : nearest;
 }
 
 std::string LexicalFrontEnd::adverb_word(const std::vector<Lemma>& lemmas) const {
@@ -250,8 +273,9 @@ std::string LexicalFrontEnd::search(const std::vector<Lemma>& lemmas) const {
   for (const auto& l : lemmas) {
     const auto senses = wordnet_->senses(l.lemma, l.pos);
     const std::size_t n_start = std::max<std::size_t>(1, static_cast<std::size_t>(senses.n_tagged));
-    const int64_t cost = has_verb && l.pos != PartOfSpeech::verb ? 1 : 0;
+    const int64_t pos_cost = has_verb && l.pos != PartOfSpeech::verb ? 1 : 0;
     for (std::size_t k = 0; k < senses.synsets.size() && k < n_start; ++k, ++rank) {
+      const int64_t cost = pos_cost + (is_bodily_verb_sense(wordnet_->synset(senses.synsets[k])) ? 0 : 1);
       if (cost <= options_.max_cost) levels[static_cast<std::size_t>(cost)].push_back({senses.synsets[k], 0, rank});
     }
   }
@@ -299,7 +323,7 @@ PromptReading LexicalFrontEnd::read(const std::string& text) const {
   PromptReading out;
   for (std::size_t i = 0; i < words.size(); ++i) {
     const std::string& word = words[i];
-    std::string as = map_word(word, i > 0 && is_determiner(words[i - 1]));
+    std::string as = map_word(word, i > 0 && is_determiner(words[i - 1]), i > 0 && is_article(words[i - 1]));
     if (!as.empty() && as != word) {
       if (n_bytes - word.size() + as.size() > kMaxCaptionBytes) {
         as.clear();

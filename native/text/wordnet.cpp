@@ -276,8 +276,9 @@ Synset WordNet::synset(SynsetId id) const {
     throw fail("no synset line starts there");
   }
   auto f = fields_of(data.bytes, id.offset);
-  uint64_t offset = 0, n_words = 0, n_pointers = 0;
-  if (f.size() < 4 || !parse_number(f[0], 10, offset) || offset != id.offset || !parse_number(f[3], 16, n_words)) {
+  uint64_t offset = 0, lexicographer_file = 0, n_words = 0, n_pointers = 0;
+  if (f.size() < 4 || !parse_number(f[0], 10, offset) || offset != id.offset ||
+      !parse_number(f[1], 10, lexicographer_file) || !parse_number(f[3], 16, n_words)) {
     throw fail("not a synset line (\"" + line_of(data.bytes, id.offset) + "\")");
   }
   const std::size_t pointer_count = 4 + 2 * n_words;
@@ -287,6 +288,7 @@ Synset WordNet::synset(SynsetId id) const {
   }
   Synset out;
   out.id = id;
+  out.lexicographer_file = static_cast<int64_t>(lexicographer_file);
   for (std::size_t w = 0; w < n_words; ++w) {
     std::string_view word = f[4 + 2 * w];
     word = word.substr(0, word.find('('));  // adjective markers: "galore(ip)"

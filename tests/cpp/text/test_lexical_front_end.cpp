@@ -62,6 +62,22 @@ TEST(LexicalFrontEnd, ShoveReadsAsAPushWord) {
   EXPECT_EQ(mapped(nudge, "nudges"), "pushes") << nudge.describe();
 }
 
+// A verb's senses of what bodies do come before its other readings: "strikes" reaches "moves" at
+// once through its emotion sense (affect, impress, move) but reads as a blow.
+TEST(LexicalFrontEnd, AVerbReadsByItsBodilySenseFirst) {
+  ASSERT_TRUE(bundled_vocabulary().contains("moves") && bundled_vocabulary().contains("hits"));
+  auto r = bundled().read("he strikes the other person");
+  EXPECT_EQ(mapped(r, "strikes"), "hits") << r.describe();
+}
+
+TEST(LexicalFrontEnd, AfterAnArticleAWordIsReadAsNoVerb) {
+  auto r = bundled().read("they give each other a single high five");
+  EXPECT_NE(mapped(r, "single"), "hits") << r.describe();
+  EXPECT_NE(bundled().map_word("single"), bundled().map_word("single", false, true)) << "the verb reading goes";
+  auto other = bundled().read("one person waves and the other waves back");
+  EXPECT_TRUE(other.mappings.empty() && other.unknown.empty()) << other.describe();
+}
+
 TEST(LexicalFrontEnd, StrideReadsAsWalk) {
   auto r = bundled().read("Two people stride toward each other");
   EXPECT_EQ(mapped(r, "stride"), "walk") << r.describe();

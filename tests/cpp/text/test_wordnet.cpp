@@ -79,6 +79,9 @@ TEST(WordNet, SensesAndSynsetsHoldTheDatabasesWords) {
     push = push || std::find(words.begin(), words.end(), "push") != words.end();
   }
   EXPECT_TRUE(push);
+  EXPECT_EQ(first.lexicographer_file, 35) << "hug, embrace: verb.contact";
+  EXPECT_EQ(wn.synset(wn.senses("strike", PartOfSpeech::verb).synsets[1]).lexicographer_file, 37)
+      << "strike as affect, impress, move: verb.emotion";
   EXPECT_TRUE(wn.senses("xyzzyq", PartOfSpeech::noun).synsets.empty());
 }
 

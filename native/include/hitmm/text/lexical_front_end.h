@@ -7,6 +7,8 @@
 //     word within max_cost, or left unknown:
 //       cost of a candidate = edges walked
 //         + 1 when the synset is not a verb's while the word has verb senses
+//         + 1 when a start sense is a verb's of no bodily lexicographer file (body, communication,
+//             competition, contact, motion, possession, social): "strikes" as "affects" (emotion)
 //         + 1 when the candidate's inflection differs from the word's ("shove" -> "shoves");
 //             a noun's number alone costs nothing ("buddy" -> "friends")
 //       edges: synonym (same synset) 0; hypernym "@" 1 (at most one on a path); derivationally
@@ -16,7 +18,9 @@
 //       sense order, most frequent first); then the same inflection, a noun's other number,
 //       another inflection; then the word the model saw most often in training; then
 //       alphabetical order.
-//     but after a determiner or a number ("the", "another", "two") a kind of person in WordNet
+//     after an article or a possessive ("a", "the", "their") only its readings other than verbs
+//     are searched, when it has any ("a single high five": not the baseball single, a hit)
+//     and after a determiner or a number ("the", "another", "two") a kind of person in WordNet
 //     (a tagged noun sense with "person" among its hypernyms, at most six levels up) reads as
 //     the nearest noun for a person its noun senses reach ("the boy" -> man), else as the
 //     vocabulary's word for a person, of the word's number ("another stranger" -> another
@@ -68,8 +72,9 @@ class LexicalFrontEnd {
   PromptReading read(const std::string& text) const;
 
   // The vocabulary word one word is read as: itself when known or a stop word; "" when unknown.
-  // after_determiner: the word follows a determiner or a number, so a noun is meant.
-  std::string map_word(const std::string& word, bool after_determiner = false) const;
+  // after_determiner: the word follows a determiner or a number, so a noun is meant when it names
+  // a kind of person. after_article: it follows an article or a possessive, so it is no verb.
+  std::string map_word(const std::string& word, bool after_determiner = false, bool after_article = false) const;
 
  private:
   struct Form {

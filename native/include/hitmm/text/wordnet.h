@@ -45,6 +45,7 @@ struct WordNetPointer {
 
 struct Synset {
   SynsetId id;
+  int64_t lexicographer_file = -1;  // e.g. 35 verb.contact, 38 verb.motion, 37 verb.emotion (lexnames(5WN))
   std::vector<std::string> words;  // as written in the database (case kept, '_' between words)
   std::vector<WordNetPointer> pointers;
 };
