@@ -4,8 +4,9 @@
 //              alone) with the caption of the next clip of another kind; the region alone is
 //              graded by the evaluator against that caption (R-precision top 3) and, for a contact
 //              kind, by whether the kind's defining contact happens inside it, and by whether the
-//              edited persons do their defining actions of the new kind (action_specs.h); beside it, the same
-//              captions generated whole at the region's length, graded the same way.
+//              edited persons do their defining actions of the new kind (action_specs.h), each by
+//              the role it plays (edit_roles.h); beside it, the same captions generated whole at
+//              the region's length, graded the same way (the same roles).
 //   reaction   person 1 kept from the data, person 2 regenerated over the whole clip from the
 //              clip's own caption; graded against the data: top 3, the kind's contact, person 2's
 //              defining action, the pelvis distance over time.

@@ -1,6 +1,7 @@
 #include "hitmm/sample/edit_roles.h"
 
 #include <cctype>
+#include <utility>
 #include <vector>
 
 namespace hitmm {
@@ -31,22 +32,43 @@ int ordinal(const std::string& word, const std::string& before) {
   return -1;
 }
 
-}  // namespace
-
-int text_subject(const std::string& text) {
-  const auto words = words_of(text);
-  // The subject comes before the first verb-like word; in the captions' forms it is one of the
-  // first three words ("the first person ...", "person 2 ...", "first, the second person ...").
+// The subject (0, 1 or -1) and the index of its word. The subject comes before the first
+// verb-like word; in the captions' forms it is one of the first three words ("the first person
+// ...", "person 2 ...", "first, the second person ...").
+std::pair<int, size_t> subject_of(const std::vector<std::string>& words) {
   for (size_t i = 0; i < words.size() && i < 3; ++i) {
     const int who = ordinal(words[i], i ? words[i - 1] : "");
-    if (who >= 0) return who;
+    if (who >= 0) return {who, i};
   }
-  return -1;
+  return {-1, 0};
+}
+
+}  // namespace
+
+int text_subject(const std::string& text) { return subject_of(words_of(text)).first; }
+
+int text_actor(const std::string& text) {
+  const auto words = words_of(text);
+  const auto [subject, at] = subject_of(words);
+  if (subject < 0) return -1;
+  // The other person named within four words after "by", "from", "of", "as" or "where" is the
+  // one who acts: "the second person is pushed by the first", "... blocks a punch from the first",
+  // "... is hoisted by the hand of the first", "... glances where the first indicates".
+  static const char* const markers[] = {"by", "from", "of", "as", "where"};
+  for (size_t i = at + 1; i < words.size(); ++i) {
+    if (ordinal(words[i], words[i - 1]) != 1 - subject) continue;
+    for (size_t k = i >= 4 ? i - 4 : 0; k < i; ++k) {
+      for (const char* m : markers) {
+        if (words[k] == m) return 1 - subject;
+      }
+    }
+  }
+  return subject;
 }
 
 EditRoles edit_roles(const std::string& text) {
   EditRoles roles;
-  roles.swap = text_subject(text) == 1;
+  roles.swap = text_actor(text) == 1;
   roles.text = roles.swap ? swap_person_words(text) : text;
   return roles;
 }

@@ -70,9 +70,10 @@ bool is_determiner(const std::string& word) {
   return words.count(word) > 0;
 }
 
-// Articles and possessives: never followed by a verb ("one", "other", "both" are: "the other waves").
+// Articles and possessives, which a verb does not follow ("one", "other" and "both" may precede
+// one: "the other waves"; "her" is left out, an object too: "helps her stand").
 bool is_article(const std::string& word) {
-  static const std::unordered_set<std::string> words{"a", "an", "the", "my", "your", "his", "her", "its", "our", "their"};
+  static const std::unordered_set<std::string> words{"a", "an", "the", "my", "your", "his", "its", "our", "their"};
   return words.count(word) > 0;
 }
 

@@ -24,6 +24,11 @@ TEST(EditRoles, PersonTwoActsOnlyWhenTheTextMakesItTheOne) {
   EXPECT_FALSE(pushes.swap) << "no subject named: person 1 stays the active one, person 2 reacts";
   EXPECT_EQ(pushes.text, "one person pushes the other");
   EXPECT_FALSE(edit_roles("two people hug").swap);
+  EXPECT_FALSE(edit_roles("The second person is pushed by the first.").swap) << "passive: the first acts";
+  EXPECT_FALSE(edit_roles("the second person blocks a punch from the first and hits back").swap);
+  EXPECT_FALSE(edit_roles("the second person is hoisted upright by the right hand of the first").swap);
+  EXPECT_TRUE(edit_roles("the first person is hugged by the second").swap);
+  EXPECT_TRUE(edit_roles("the second person waves to the first").swap);
   auto reaction = edit_roles("the first person pushes the second, who staggers back");
   EXPECT_FALSE(reaction.swap) << "a reaction: person 2 is regenerated in the passive role";
   EXPECT_EQ(reaction.text, "the first person pushes the second, who staggers back");

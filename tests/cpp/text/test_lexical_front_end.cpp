@@ -71,11 +71,16 @@ TEST(LexicalFrontEnd, AVerbReadsByItsBodilySenseFirst) {
 }
 
 TEST(LexicalFrontEnd, AfterAnArticleAWordIsReadAsNoVerb) {
+  ASSERT_FALSE(bundled_vocabulary().contains("single"));
+  EXPECT_EQ(bundled().map_word("single"), "hits") << "as a verb: the baseball single";
   auto r = bundled().read("they give each other a single high five");
-  EXPECT_NE(mapped(r, "single"), "hits") << r.describe();
-  EXPECT_NE(bundled().map_word("single"), bundled().map_word("single", false, true)) << "the verb reading goes";
-  auto other = bundled().read("one person waves and the other waves back");
-  EXPECT_TRUE(other.mappings.empty() && other.unknown.empty()) << other.describe();
+  EXPECT_TRUE(listed_unknown(r, "single")) << r.describe();
+  // "other" may precede a verb: an unknown word after it keeps its verb reading.
+  ASSERT_FALSE(bundled_vocabulary().contains("embraces"));
+  auto other = bundled().read("one person waves and the other embraces him");
+  EXPECT_EQ(mapped(other, "embraces"), bundled().map_word("embraces")) << other.describe();
+  EXPECT_NE(bundled().map_word("embraces", false, true), bundled().map_word("embraces"))
+      << "after an article the noun reading is searched";
 }
 
 TEST(LexicalFrontEnd, StrideReadsAsWalk) {

@@ -94,7 +94,7 @@ struct EditAccuracyRow {
   double whole_contact_rate = 0.0;  // in the whole generations (reactions: in the data)
   int64_t action_gradings = 0;   // edited persons whose new kind has a defining action (action_specs.h)
   double action_rate = 0.0;      // of them doing it inside the region
-  double whole_action_rate = 0.0;   // the same persons in the whole generations (reactions: the data)
+  double whole_action_rate = 0.0;   // the same roles in the whole generations (reactions: the data's person 2)
   double seam_jerk_ratio = 0.0;  // mean over clips (1 = no seam)
   double pelvis_error_cm = 0.0;  // reactions: median pelvis-distance error against the data
   bool outside_unchanged = true; // every frame outside the region equals the input's

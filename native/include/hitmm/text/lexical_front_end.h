@@ -19,8 +19,9 @@
 //       another inflection; then the word the model saw most often in training; then
 //       alphabetical order.
 //     after an article or a possessive ("a", "the", "their") only its readings other than verbs
-//     are searched, when it has any ("a single high five": not the baseball single, a hit)
-//     and after a determiner or a number ("the", "another", "two") a kind of person in WordNet
+//     are searched, when it has any ("a single high five": not the baseball single, a hit; the
+//     verbs' extra step above then no longer applies).
+//     After a determiner or a number ("the", "another", "two") a kind of person in WordNet
 //     (a tagged noun sense with "person" among its hypernyms, at most six levels up) reads as
 //     the nearest noun for a person its noun senses reach ("the boy" -> man), else as the
 //     vocabulary's word for a person, of the word's number ("another stranger" -> another
