@@ -79,7 +79,6 @@ struct ContactCount {
 // or person 2 alone). A person is graded by the role it plays: the persons trade roles when the
 // edit's text makes person 2 the active one (edit_roles.h), person 2 then graded by spec 0.
 struct ActionCount {
-  std::array<int64_t, 2> gradings{}, happened{};
   std::vector<std::array<int, 2>> per_clip;  // per clip and person: -1 not graded, else 0 / 1 happened
   void add(const KindActionSpecs* specs, const at::Tensor& joints, EditPersons persons, double fps,
            bool traded = false) {
@@ -89,16 +88,20 @@ struct ActionCount {
       if (!(*specs)[static_cast<size_t>(role)]) continue;
       ActionSpec spec = *(*specs)[static_cast<size_t>(role)];
       spec.person = person;
-      const bool done = action_happens(joints, spec, fps);
-      ++gradings[person];
-      happened[person] += done ? 1 : 0;
-      clip[static_cast<size_t>(person)] = done ? 1 : 0;
+      clip[static_cast<size_t>(person)] = action_happens(joints, spec, fps) ? 1 : 0;
     }
     per_clip.push_back(clip);
   }
-  int64_t graded(EditPersons persons) const { return gradings[1] + (persons == EditPersons::both ? gradings[0] : 0); }
-  double rate(EditPersons persons) const {
-    const int64_t n = graded(persons), done = happened[1] + (persons == EditPersons::both ? happened[0] : 0);
+  // The persons graded, and the share of them that did it.
+  int64_t graded() const {
+    int64_t n = 0;
+    for (const auto& clip : per_clip) n += (clip[0] >= 0 ? 1 : 0) + (clip[1] >= 0 ? 1 : 0);
+    return n;
+  }
+  double rate() const {
+    int64_t done = 0;
+    for (const auto& clip : per_clip) done += std::max(clip[0], 0) + std::max(clip[1], 0);
+    const int64_t n = graded();
     return n > 0 ? static_cast<double>(done) / static_cast<double>(n) : 0.0;
   }
 };
@@ -187,8 +190,8 @@ EditAccuracyRow edit_regions(const Setup& s, const EvaluationOptions& o, const P
   row.contact_clips = contact.clips;
   row.contact_rate = contact.rate();
   row.whole_contact_rate = whole.contact.rate();
-  row.action_gradings = action.graded(persons);
-  row.action_rate = action.rate(persons);
+  row.action_gradings = action.graded();
+  row.action_rate = action.rate();
   row.whole_action_rate = whole_rate_for(whole.action, action, traded);
   row.seam_jerk_ratio = seams / static_cast<double>(std::max<size_t>(1, p.rows.size()));
   return row;
@@ -236,9 +239,9 @@ EditAccuracyRow reactions(const Setup& s, const EvaluationOptions& o, const Plan
   row.contact_clips = made_contact.clips;
   row.contact_rate = made_contact.rate();
   row.whole_contact_rate = data_contact.rate();
-  row.action_gradings = made_action.graded(EditPersons::second);
-  row.action_rate = made_action.rate(EditPersons::second);
-  row.whole_action_rate = data_action.rate(EditPersons::second);
+  row.action_gradings = made_action.graded();
+  row.action_rate = made_action.rate();
+  row.whole_action_rate = data_action.rate();
   row.pelvis_error_cm = 100.0 * quantile(pelvis, 0.5);
   row.seam_jerk_ratio = 1.0;
   return row;
