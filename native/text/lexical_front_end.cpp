@@ -39,7 +39,7 @@ struct Candidate {
 int64_t edge_cost(const std::string& symbol) {
   if (symbol == "@" || symbol == "@i") return 1;  // hypernym (instance)
   if (symbol == "+" || symbol == "$" || symbol == "&") return 1;
-  if (symbol == "~" || symbol == "~i") return 2;  // hyponym: a narrower word is a riskier reading
+  if (symbol == "~" || symbol == "~i") return 3;  // hyponym: a narrower word is another kind
   return 0;
 }
 bool is_hypernym(const std::string& symbol) { return symbol == "@" || symbol == "@i"; }
@@ -241,7 +241,33 @@ std::string LexicalFrontEnd::map_word(const std::string& word, bool after_determ
                    readings.end());
   }
   const std::string nearest = search(readings);
-  return nearest.empty() ? adverb_word(readings) : nearest;
+  if (!nearest.empty()) return nearest;
+  const std::string adverb = adverb_word(readings);
+  return adverb.empty() ? definition_phrase(readings) : adverb;
+}
+
+std::string LexicalFrontEnd::definition_phrase(const std::vector<Lemma>& lemmas) const {
+  constexpr std::size_t kMaxWords = 3;
+  for (const auto& l : lemmas) {
+    if (l.pos != PartOfSpeech::adverb || !l.inflection.empty()) continue;
+    const auto senses = wordnet_->senses(l.lemma, PartOfSpeech::adverb);
+    if (senses.synsets.empty()) continue;
+    std::vector<std::string> words;
+    try {
+      words = tokenize_caption(wordnet_->synset(senses.synsets.front()).definition);
+    } catch (const InvalidArgument&) {
+      continue;  // an empty or unreadable definition
+    }
+    if (words.empty() || words.size() > kMaxWords) continue;
+    const bool all_known = std::all_of(words.begin(), words.end(), [&](const std::string& w) { return known_.count(w) > 0; });
+    const bool says_something =
+        std::any_of(words.begin(), words.end(), [](const std::string& w) { return !text_detail::is_stop_word(w); });
+    if (!all_known || !says_something) continue;
+    std::string phrase;
+    for (const auto& w : words) phrase += (phrase.empty() ? "" : " ") + w;
+    return phrase;
+  }
+  return "";
 }
 
 std::string LexicalFrontEnd::adverb_word(const std::vector<Lemma>& lemmas) const {
@@ -335,7 +361,8 @@ PromptReading LexicalFrontEnd::read(const std::string& text) const {
         if (!listed) out.mappings.push_back({word, as});
       }
     }
-    if (as.empty() || !known_.count(as)) {
+    const bool phrase = as.find(' ') != std::string::npos;  // its words are known
+    if (as.empty() || (!phrase && !known_.count(as))) {
       if (std::find(out.unknown.begin(), out.unknown.end(), word) == out.unknown.end()) out.unknown.push_back(word);
       as = word;
     }

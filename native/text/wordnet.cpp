@@ -86,6 +86,21 @@ std::string line_of(std::string_view bytes, std::size_t start) {
   return std::string(bytes.substr(start, std::min<std::size_t>(end - start, 80)));
 }
 
+// The definition of a synset line's gloss ("... | side by side; \"anchored close aboard\""): the
+// text after " | " up to the first ';', trimmed; "" when the line has no gloss.
+std::string definition_of(std::string_view bytes, std::size_t start) {
+  std::size_t end = bytes.find('\n', start);
+  if (end == std::string_view::npos) end = bytes.size();
+  const std::string_view line = bytes.substr(start, end - start);
+  const std::size_t bar = line.find(" | ");
+  if (bar == std::string_view::npos) return "";
+  std::string_view gloss = line.substr(bar + 3);
+  gloss = gloss.substr(0, gloss.find(';'));
+  while (!gloss.empty() && gloss.back() == ' ') gloss.remove_suffix(1);
+  while (!gloss.empty() && gloss.front() == ' ') gloss.remove_prefix(1);
+  return std::string(gloss);
+}
+
 bool is_licence_line(std::string_view bytes, std::size_t start) {
   return bytes.size() >= start + 2 && bytes[start] == ' ' && bytes[start + 1] == ' ';
 }
@@ -304,6 +319,7 @@ Synset WordNet::synset(SynsetId id) const {
     }
     out.pointers.push_back({std::string(f[at]), {pos, static_cast<uint32_t>(target)}});
   }
+  out.definition = definition_of(data.bytes, id.offset);
   return out;
 }
 

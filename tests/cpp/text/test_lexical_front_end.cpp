@@ -83,6 +83,21 @@ TEST(LexicalFrontEnd, AfterAnArticleAWordIsReadAsNoVerb) {
       << "after an article the noun reading is searched";
 }
 
+// A narrower word is another kind, not the word said: "clasped" (hold firmly) reads as a word for
+// holding even where the vocabulary has only another inflection of it, not as "hugged" (a hug is
+// one kind of clasp in WordNet).
+TEST(LexicalFrontEnd, AWordIsNotReadAsANarrowerKindOfIt) {
+  ASSERT_TRUE(bundled_vocabulary().contains("hugged"));
+  ASSERT_FALSE(bundled_vocabulary().contains("held"));
+  auto r = bundled().read("a woman has a hand clasped by a man");
+  const std::set<std::string> holding = {"hold", "holds", "holding"};
+  EXPECT_TRUE(holding.count(mapped(r, "clasped"))) << r.describe();
+  LexicalOptions wide;
+  wide.max_cost = 4;
+  const LexicalFrontEnd far(bundled_vocabulary(), wordnet(), wide);
+  EXPECT_EQ(far.map_word("clasped"), bundled().map_word("clasped")) << "a wider search finds the holding word first";
+}
+
 TEST(LexicalFrontEnd, StrideReadsAsWalk) {
   auto r = bundled().read("Two people stride toward each other");
   EXPECT_EQ(mapped(r, "stride"), "walk") << r.describe();
@@ -174,6 +189,22 @@ TEST(LexicalFrontEnd, AnAdverbReadsAsTheAdverbOfItsAdjectivesCluster) {
   auto astray = bundled().read("they wave loudly and proudly");
   EXPECT_TRUE(mapped(astray, "loudly").empty()) << astray.describe();  // not "reluctantly" by "obstreperously"
   EXPECT_NE(mapped(astray, "proudly"), "big") << astray.describe();
+}
+
+// An adverb no search places reads as its definition when the vocabulary has all its words.
+TEST(LexicalFrontEnd, AnAdverbReadsAsItsShortDefinition) {
+  const auto& v = bundled_vocabulary();
+  for (const char* word : {"thrice", "alongside", "simultaneously"}) ASSERT_FALSE(v.contains(word)) << word;
+  for (const char* word : {"three", "times", "side", "by"}) ASSERT_TRUE(v.contains(word)) << word;
+  auto r = bundled().read("They walk alongside each other and wave thrice.");
+  EXPECT_EQ(mapped(r, "alongside"), "side by side") << r.describe();
+  EXPECT_EQ(mapped(r, "thrice"), "three times") << r.describe();
+  EXPECT_TRUE(r.unknown.empty()) << r.describe();
+  EXPECT_EQ(r.text, "they walk side by side each other and wave three times");
+  // "at the same instant": the vocabulary lacks "instant", so the word stays unknown.
+  ASSERT_FALSE(v.contains("instant"));
+  auto s = bundled().read("they bow simultaneously");
+  EXPECT_TRUE(listed_unknown(s, "simultaneously")) << s.describe();
 }
 
 TEST(LexicalFrontEnd, UnrelatedWordsStayUnknown) {

@@ -83,6 +83,9 @@ TEST(WordNet, SensesAndSynsetsHoldTheDatabasesWords) {
   EXPECT_EQ(wn.synset(wn.senses("strike", PartOfSpeech::verb).synsets[1]).lexicographer_file, 37)
       << "strike as affect, impress, move: verb.emotion";
   EXPECT_TRUE(wn.senses("xyzzyq", PartOfSpeech::noun).synsets.empty());
+  // The definition is the gloss before its examples.
+  EXPECT_EQ(wn.synset(wn.senses("thrice", PartOfSpeech::adverb).synsets.at(0)).definition, "three times");
+  EXPECT_EQ(wn.synset(wn.senses("alongside", PartOfSpeech::adverb).synsets.at(0)).definition, "side by side");
 }
 
 TEST(WordNet, ASynsetIdOffALineIsAFormatErrorNamingTheFile) {

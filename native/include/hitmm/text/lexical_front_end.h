@@ -12,8 +12,9 @@
 //         + 1 when the candidate's inflection differs from the word's ("shove" -> "shoves");
 //             a noun's number alone costs nothing ("buddy" -> "friends")
 //       edges: synonym (same synset) 0; hypernym "@" 1 (at most one on a path); derivationally
-//       related "+", verb group "$", similar to "&" 1; hyponym "~" 2 (never after a hypernym: no
-//       siblings). Only the senses seen in WordNet's tagged corpus (at least the first) start it.
+//       related "+", verb group "$", similar to "&" 1; hyponym "~" 3 (never after a hypernym: no
+//       siblings; a narrower word is another kind: "clasped" is not "hugged", so beyond the
+//       default max_cost). Only the senses seen in WordNet's tagged corpus (at least the first) start it.
 //       Ties: cheapest; then the start sense (verb, noun, adjective, adverb, each in WordNet's
 //       sense order, most frequent first); then the same inflection, a noun's other number,
 //       another inflection; then the word the model saw most often in training; then
@@ -30,6 +31,9 @@
 //     of the same cluster: the adjectives they are derived from (WordNet's pertainym "\"), their
 //     cluster ("similar to" "&") or an "also see" "^", at most three such steps in all
 //     ("sluggishly": sluggish & slow <- "slowly"; "swiftly": swift & fast & quick <- "quickly")
+//     an adverb still unknown -> its first sense's definition when that is a phrase of at most
+//     three words the vocabulary all has, one of them no stop word ("thrice" -> "three times",
+//     "alongside" -> "side by side")
 //   -> PromptReading {text: "two old friends hug warmly", mappings: [embrace -> hug],
 //                     unknown: [old]}
 //
@@ -72,7 +76,8 @@ class LexicalFrontEnd {
   // that would make the text longer than kMaxCaptionBytes is not applied (the word stays unknown).
   PromptReading read(const std::string& text) const;
 
-  // The vocabulary word one word is read as: itself when known or a stop word; "" when unknown.
+  // The vocabulary word one word is read as: itself when known or a stop word; "" when unknown;
+  // for an adverb, possibly a phrase of vocabulary words (its definition, see above).
   // after_determiner: the word follows a determiner or a number, so a noun is meant when it names
   // a kind of person. after_article: it follows an article or a possessive, so it is no verb.
   std::string map_word(const std::string& word, bool after_determiner = false, bool after_article = false) const;
@@ -91,6 +96,8 @@ class LexicalFrontEnd {
   // An adverb of manner the search cannot place, by the adjectives it is derived from: the
   // vocabulary's adverb whose adjective shares the cluster, or "".
   std::string adverb_word(const std::vector<Lemma>& lemmas) const;
+  // An adverb's short definition made of vocabulary words ("three times"), or "".
+  std::string definition_phrase(const std::vector<Lemma>& lemmas) const;
 
   struct AdverbKey {
     std::string word;  // the vocabulary's adverb ("slowly")

@@ -48,6 +48,7 @@ struct Synset {
   int64_t lexicographer_file = -1;  // e.g. 35 verb.contact, 38 verb.motion, 37 verb.emotion (lexnames(5WN))
   std::vector<std::string> words;  // as written in the database (case kept, '_' between words)
   std::vector<WordNetPointer> pointers;
+  std::string definition;  // the gloss before its examples: "side by side" (alongside, adverb)
 };
 
 // One reading of a word form: its lemma, part of speech and inflection.
