@@ -33,6 +33,7 @@ for part in "${parts[@]}"; do
         "$hitmm" eval "${grade[@]}" --split test_phrasing --repetitions 5 --mm-texts 0 --edit-clips 0 \
           --sequence-clips 0 --edit-accuracy-clips 0 $wn --out $out/eval_phrasing${wn:+_no_wordnet}
       done
+      "$hitmm" bench readings --data "$data" --out $out  # the text side alone: captions nearest their kind
       ;;
     contacts)
       "$hitmm" bench contacts --data "$data" --seeds 0-9 --out $out

@@ -124,6 +124,7 @@ add_library(hitmm_eval STATIC
   eval/evaluation_report.cpp
   eval/contact_benchmark.cpp
   eval/modifier_benchmark.cpp
+  eval/reading_benchmark.cpp
   eval/reconstruction_contacts.cpp
   eval/sequence_benchmark.cpp
   eval/generation_benchmark.cpp
@@ -141,6 +142,7 @@ add_executable(hitmm
   cli/bench_command.cpp
   cli/bench_refine.cpp
   cli/bench_modifiers.cpp
+  cli/bench_readings.cpp
   cli/bench_summary.cpp
   cli/generate_command.cpp
   cli/info_command.cpp

@@ -290,6 +290,7 @@ void add_bench_command(CLI::App& app) {
   wn->callback([w] { run_guarded("bench wordnet", [&] { run_wordnet(*w); }); });
   add_bench_refine(*bench);
   add_bench_modifiers(*bench);
+  add_bench_readings(*bench);
 
   auto sb = std::make_shared<SequenceBenchArgs>();
   auto* seq = bench->add_subcommand("sequence", "long interactions: time per generated second, memory, seams from 10 to 120 s");

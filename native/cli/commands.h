@@ -27,6 +27,7 @@ void add_bench_command(CLI::App& app);
 // hitmm bench refine (bench_refine.cpp) and modifiers (bench_modifiers.cpp), added by add_bench_command.
 void add_bench_refine(CLI::App& bench);
 void add_bench_modifiers(CLI::App& bench);
+void add_bench_readings(CLI::App& bench);
 void add_generate_command(CLI::App& app);
 void add_edit_command(CLI::App& app);
 void add_eval_command(CLI::App& app);

@@ -6,6 +6,7 @@ add_executable(hitmm_eval_tests
   cpp/eval/test_evaluation.cpp
   cpp/eval/test_contact_benchmark.cpp
   cpp/eval/test_modifier_benchmark.cpp
+  cpp/eval/test_reading_benchmark.cpp
 )
 target_link_libraries(hitmm_eval_tests PRIVATE hitmm_eval GTest::gtest_main)
 target_compile_definitions(hitmm_eval_tests PRIVATE HITMM_TEST_DATA_DIR="${HITMM_TEST_DATA_DIR}")
