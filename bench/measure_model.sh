@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Every figure the README gives for a model, with the commands that make them: run after
 # retraining, then copy the figures from bench/results/ into the README.
-#   bash bench/measure_model.sh [part ...]     parts: eval norefine phrasing contacts modifiers speed
-#                                              sequence refine (default: all, in that order)
+#   bash bench/measure_model.sh [part ...]     parts: eval edits norefine phrasing contacts modifiers
+#                                              speed sequence refine (default: all, in that order)
 # Environment: HITMM_BIN (default build/hitmm), HITMM_DATA (default work/data/synth, made by
 # scripts/prepare_data.sh), HITMM_MODEL_DIR (default: the bundled model). Each part takes minutes to
 # half an hour on a 2-core CPU; `eval` is the longest. Each model call runs on one thread
@@ -15,7 +15,7 @@ data=${HITMM_DATA:-$here/work/data/synth}
 out=bench/results
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE} HITMM_NUM_THREADS=${HITMM_NUM_THREADS:-1}
 parts=("$@")
-[ ${#parts[@]} -gt 0 ] || parts=(eval norefine phrasing contacts modifiers speed sequence refine)
+[ ${#parts[@]} -gt 0 ] || parts=(eval edits norefine phrasing contacts modifiers speed sequence refine)
 [ -d "$data" ] || { echo "measure_model.sh: no data in $data (run scripts/prepare_data.sh)" >&2; exit 2; }
 
 grade=(--data "$data" --max-clips 160)
@@ -24,7 +24,10 @@ for part in "${parts[@]}"; do
   case "$part" in
     eval)  # the main tables, interaction and edit accuracy, sequences: with the contact refinement
       "$hitmm" eval "${grade[@]}" --repetitions 5 --mm-texts 20 --mm-generations 10 --edit-clips 30 --sequence-clips 96 \
-        --edit-repetitions 2 --out $out/eval ;;
+        --edit-repetitions 2 --edit-accuracy-clips 0 --out $out/eval ;;
+    edits)  # the edit-accuracy table on 144 clips (32 move a rate by a tenth between runs)
+      "$hitmm" eval "${grade[@]}" --repetitions 1 --mm-texts 0 --edit-clips 0 --sequence-clips 0 \
+        --edit-accuracy-clips 160 --out $out/edit_accuracy ;;
     norefine)  # the same generations without the refinement (the "without" bars)
       "$hitmm" eval "${grade[@]}" --repetitions 5 --mm-texts 0 --edit-clips 0 --sequence-clips 0 \
         --edit-accuracy-clips 0 --no-refine --out $out/eval_no_refine ;;
@@ -46,7 +49,7 @@ for part in "${parts[@]}"; do
       "$hitmm" bench wordnet --out $out ;;
     sequence) "$hitmm" bench sequence --out $out ;;
     refine) "$hitmm" bench refine --out $out ;;
-    *) echo "measure_model.sh: unknown part '$part' (eval norefine phrasing contacts modifiers speed sequence refine)" >&2
+    *) echo "measure_model.sh: unknown part '$part' (eval edits norefine phrasing contacts modifiers speed sequence refine)" >&2
        exit 2 ;;
   esac
 done

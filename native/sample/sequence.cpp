@@ -3,6 +3,7 @@
 #include <ATen/ATen.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "hitmm/core/atomic_file.h"
@@ -10,6 +11,8 @@
 #include "hitmm/core/compute_session.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/core/json_fields.h"
+#include "hitmm/motion/rotations.h"
+#include "hitmm/motion/skeleton.h"
 #include "hitmm/text/caption_tokenizer.h"
 
 namespace hitmm {
@@ -68,7 +71,78 @@ struct SequenceProgress {
   }
 };
 
+// The warnings of `from` that `to` lacks, appended to it in order.
+void add_new(std::vector<std::string>& to, const std::vector<std::string>& from) {
+  for (const auto& w : from) {
+    if (std::find(to.begin(), to.end(), w) == to.end()) to.push_back(w);
+  }
+}
+
 int64_t frames_for(const Pipeline& p, double seconds) { return static_cast<int64_t>(std::llround(seconds * p.fps())); }
+
+// Where the two persons stand at frame t of joints [2, T, 22, 3], on the floor: the pelvises'
+// midpoint [3] (y = 0), the unit direction from person 1 to person 2 [3], their distance, and
+// each one's facing: the angle from the direction to the other to where its hips face (radians,
+// about +Y; 0 facing the other).
+struct Stance {
+  at::Tensor middle, axis;
+  double distance = 0.0;
+  std::array<double, 2> facing{0.0, 0.0};
+};
+double heading_of(const at::Tensor& v) { return std::atan2(-v[2].item<double>(), v[0].item<double>()); }
+double wrapped(double a) { return std::remainder(a, 2.0 * M_PI); }
+Stance stance_at(const at::Tensor& joints, int64_t t) {
+  const auto frame = joints.select(1, t).to(at::kDouble);  // [2, 22, 3]
+  auto p = frame.select(1, pelvis).clone();                 // [2, 3]
+  p.select(1, 1).zero_();
+  const auto d = p[1] - p[0];
+  Stance s;
+  s.middle = (p[0] + p[1]) * 0.5;
+  s.distance = d.norm().item<double>();
+  s.axis = d / std::max(s.distance, 1e-6);
+  for (int k = 0; k < 2; ++k) {
+    const auto left = frame[k][l_hip] - frame[k][r_hip];                            // [3]
+    const auto forward = at::stack({-left[2], at::zeros_like(left[0]), left[0]});  // left x up
+    const double toward = heading_of(k == 0 ? s.axis : -s.axis);
+    s.facing[static_cast<size_t>(k)] = wrapped(heading_of(forward) - toward);
+  }
+  return s;
+}
+
+// x turned about +Y and moved so that its frame 0 stands at `to`: the pelvises' midpoint there,
+// person 1 to person 2 along its axis.
+Interaction placed_at(const Interaction& x, const Stance& to) {
+  const Stance from = stance_at(x.joints, 0);
+  const auto yaw = at::full({}, heading_of(to.axis) - heading_of(from.axis), at::kDouble);
+  const auto q = quat_from_yaw(yaw).to(x.joints.scalar_type());  // [4]
+  Interaction out = x;
+  const auto centred = x.joints - from.middle.to(x.joints.scalar_type());  // [2, T, 22, 3]
+  out.joints = (quat_rotate(q.expand({x.joints.size(0), x.joints.size(1), x.joints.size(2), 4}), centred) +
+                to.middle.to(x.joints.scalar_type()))
+                   .contiguous();
+  out.rotations = x.rotations.clone();
+  auto root = out.rotations.select(2, pelvis);  // [2, T, 4]
+  root.copy_(quat_multiply(q.expand(root.sizes()), root));
+  return out;
+}
+
+// x followed by `first` copies of its last frame and `second` copies of y's first frame: the
+// stretch an approach regenerates, its borders' crossfades meeting the frames beside them.
+Interaction bridged(const Interaction& x, int64_t first, int64_t second, const Interaction& y) {
+  Interaction out = x;
+  auto join = [&](const at::Tensor& a, const at::Tensor& b) {  // [2, Ta, ...], [2, Tb, ...]
+    std::vector<int64_t> reps(static_cast<size_t>(a.dim()), 1);
+    reps[1] = first;
+    auto held = a.slice(1, a.size(1) - 1, a.size(1)).repeat(reps);
+    reps[1] = second;
+    auto coming = b.slice(1, 0, 1).repeat(reps);
+    return at::cat({a, held, coming, b}, 1);
+  };
+  out.joints = join(x.joints, y.joints);
+  out.rotations = join(x.rotations, y.rotations);
+  out.contacts = join(x.contacts, y.contacts);
+  return out;
+}
 
 }  // namespace
 
@@ -103,6 +177,17 @@ std::vector<SequenceSegment> read_timeline(const std::string& path) {
     out.push_back(std::move(s));
   }
   return out;
+}
+
+int64_t approach_frames(const Pipeline& pipeline, double gap_m, double turn_rad, int64_t frames) {
+  const bool walk_up = gap_m > approach_margin_m, turn = std::abs(turn_rad) > approach_turn_rad;
+  if (!walk_up && !turn) return 0;
+  const int64_t ds = pipeline.frames_per_token();
+  const auto walk = static_cast<int64_t>(std::ceil(
+      std::max(walk_up ? 0.5 * gap_m / approach_speed_m_s : 0.0, turn ? approach_turn_seconds : 0.0) * pipeline.fps()));
+  const int64_t room = (frames - pipeline.min_frames()) / ds * ds;  // the text keeps its shortest length
+  const int64_t approach = std::min(room, (walk + ds - 1) / ds * ds);
+  return approach >= ds ? approach : 0;
 }
 
 int64_t sequence_context_frames(const Pipeline& pipeline) {
@@ -168,7 +253,8 @@ GenerateResult generate_sequence(const Pipeline& pipeline, const SequenceOptions
     const int64_t rest = frames[i] - first_window;
     const int64_t windows = (rest + per_window - 1) / per_window + (i == 0 ? 1 : 0);
     const bool twice = o.segments[i].persons != EditPersons::both;
-    bar.windows += twice ? 2 * windows : windows;
+    const int64_t approach = i > 0 && !twice ? 2 : 0;  // the text's own generation, the approach
+    bar.windows += (twice ? 2 * windows : windows) + approach;
   }
 
   GenerateResult result;
@@ -193,6 +279,48 @@ GenerateResult generate_sequence(const Pipeline& pipeline, const SequenceOptions
       result.reading = r.reading;
       left -= made.n_frames();
     }
+    if (i > 0 && s.persons == EditPersons::both) {
+      // The text's own generation says how far apart, and facing how, its persons start; persons
+      // standing otherwise first come closer and turn, in a stretch regenerated from
+      // approach_text between what is made and that generation (placed halfway between them).
+      const int64_t first_frames = std::min(left, pipeline.max_frames());
+      GenerateOptions go;
+      go.text = s.text;
+      go.frames = first_frames;
+      go.seed = seed;
+      go.wordnet = o.wordnet;
+      go.sampling = o.sampling;
+      go.refine = o.refine;
+      GenerateResult alone = pipeline.generate(go, bar.window());
+      ++bar.done;
+      add_new(result.warnings, alone.warnings);
+      Interaction own = std::move(alone.interactions.front());
+      const Stance now = stance_at(made.joints, made.n_frames() - 1), start = stance_at(own.joints, 0);
+      const double turn = std::max(std::abs(wrapped(now.facing[0] - start.facing[0])),
+                                   std::abs(wrapped(now.facing[1] - start.facing[1])));
+      const int64_t approach = approach_frames(pipeline, now.distance - start.distance, turn, left);
+      if (approach > 0) {
+        go.frames = std::min(left - approach, pipeline.max_frames());
+        own = pipeline.generate(go).interactions.front();
+        const Interaction placed = placed_at(own, now);
+        const int64_t from = made.n_frames();
+        EditOptions eo;
+        eo.text = approach_text;
+        eo.start = from;
+        eo.end = from + approach;
+        eo.persons = EditPersons::both;
+        eo.seed = seed;
+        eo.wordnet = o.wordnet;
+        eo.sampling = o.sampling;
+        eo.refine = o.refine;
+        GenerateResult r = pipeline.edit(bridged(made, approach / 2, approach - approach / 2, placed), eo, bar.window());
+        auto segments = std::move(made.segments);  // an edit returns the motion only
+        made = std::move(r.interactions.front());
+        made.segments = std::move(segments);
+        left -= approach + placed.n_frames();
+      }
+      ++bar.done;
+    }
     while (left > 0) {
       const int64_t step = std::min(left, per_window);
       // What is made so far may be shorter than the context (a first segment under a second):
@@ -212,11 +340,7 @@ GenerateResult generate_sequence(const Pipeline& pipeline, const SequenceOptions
         eo.refine = o.refine;
         GenerateResult r = pipeline.edit(window, eo, bar.window());
         ++bar.done;
-        for (const auto& w : r.warnings) {
-          if (std::find(result.warnings.begin(), result.warnings.end(), w) == result.warnings.end()) {
-            result.warnings.push_back(w);
-          }
-        }
+        add_new(result.warnings, r.warnings);
         window = std::move(r.interactions.front());
       };
       // The other person goes on as before: the stretch first continues the previous text for both.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -110,6 +111,56 @@ TEST(Sequence, ALongTakeIsEditedThroughTheWindowAroundTheRegion) {
   e.start = 0;
   e.end = x.n_frames();
   EXPECT_NE(invalid_message([&] { tiny().edit(x, e); }).find("at most"), std::string::npos);
+}
+
+TEST(Sequence, ApproachFramesCoverHalfTheGapInWholeTokens) {
+  const Pipeline& p = tiny();
+  const int64_t ds = p.frames_per_token();
+  EXPECT_EQ(approach_frames(p, approach_margin_m, 0.0, 150), 0) << "within the margin: no approach";
+  EXPECT_EQ(approach_frames(p, -2.0, approach_turn_rad, 150), 0);
+  const double gap = 1.6;
+  const auto walk = static_cast<int64_t>(std::ceil(0.5 * gap / approach_speed_m_s * p.fps()));
+  const int64_t want = (walk + ds - 1) / ds * ds;
+  EXPECT_EQ(approach_frames(p, gap, 0.0, 150), want);
+  const auto turn = (static_cast<int64_t>(std::ceil(approach_turn_seconds * p.fps())) + ds - 1) / ds * ds;
+  EXPECT_EQ(approach_frames(p, gap, -3.0, 150), std::max(want, turn));
+  EXPECT_EQ(approach_frames(p, 0.0, 2.0, 150), turn) << "a person facing otherwise turns first";
+  EXPECT_EQ(approach_frames(p, 20.0, 0.0, 150), (150 - p.min_frames()) / ds * ds) << "the text keeps its shortest length";
+  EXPECT_EQ(approach_frames(p, 20.0, 0.0, p.min_frames() + ds - 1), 0) << "no whole token to spare";
+}
+
+// With the bundled model a wave leaves the persons about 3 m apart, and a handshake's own
+// generation starts them within about 1 m: the handshake segment begins with an approach that
+// brings them to that distance, and the right hands meet (before, they stayed 2 m apart).
+TEST(Sequence, PersonsFarApartComeCloserBeforeTheNextText) {
+  const Pipeline bundled = Pipeline::load();
+  SequenceOptions o;
+  o.segments = {{"one person waves, the other waves back", 5.0}, {"two people shake hands", 5.0}};
+  const Interaction x = generate_sequence(bundled, o).interactions[0];
+  ASSERT_EQ(x.n_frames(), 300);
+  auto distance = [](const at::Tensor& j, int64_t t) {  // pelvis to pelvis on the floor
+    auto d = j.select(1, t).select(1, 0);
+    return std::hypot((d[1][0] - d[0][0]).item<double>(), (d[1][2] - d[0][2]).item<double>());
+  };
+  GenerateOptions g;
+  g.text = o.segments[1].text;
+  g.frames = 150;
+  g.seed = o.seed + 1;
+  const double gap = distance(x.joints, 149) - distance(bundled.generate(g).interactions[0].joints, 0);
+  ASSERT_GT(gap, 1.0) << "the wave no longer leaves the persons apart: the case is not tested";
+  const int64_t approach = approach_frames(bundled, gap, 0.0, 150);
+  ASSERT_GT(approach, 0);
+  g.frames = 150 - approach;  // the generation placed after the approach
+  const Interaction own = bundled.generate(g).interactions[0];
+  const int64_t met = 150 + approach;  // its first frame
+  for (int64_t t = 0; t < own.n_frames(); t += 10) {  // placed rigidly: the same distances
+    EXPECT_NEAR(distance(x.joints, met + t), distance(own.joints, t), 1e-3) << "frame " << met + t;
+  }
+  EXPECT_LT(distance(x.joints, met), distance(x.joints, 149) - 1.0);
+  const auto hands = (x.joints.select(2, 21)[0] - x.joints.select(2, 21)[1]).norm(2, -1);  // [T] right wrists
+  EXPECT_LT(hands.slice(0, 150).min().item<double>(), 0.05) << "the right hands meet";
+  EXPECT_EQ(x.segments.at(1).first, 150);
+  EXPECT_TRUE(generate_sequence(bundled, o).interactions[0].joints.equal(x.joints));
 }
 
 TEST(Sequence, OnePersonActsWhileTheOtherGoesOn) {

@@ -10,6 +10,18 @@
 //                 border and crossfaded), and appended. A stretch longer than a window holds is
 //                 made window by window with the same text, so time and memory grow linearly
 //                 with the length.
+//   approach      a next segment for both persons is first generated alone (Pipeline::generate);
+//                 when the persons stand more than approach_margin_m farther apart than that
+//                 generation starts them, or one faces the other more than approach_turn_rad
+//                 otherwise, the segment begins with a stretch in which they come closer and turn
+//                 (half the gap each, at approach_speed_m_s, at least approach_turn_seconds for a
+//                 turn, within the segment's frames, the text keeping its shortest length): the
+//                 generation, turned and moved as a whole, is placed halfway between
+//                 them on the line joining them, and the stretch between is regenerated from
+//                 approach_text as an edit with both sides kept (its roots aligned to both, so the
+//                 part of the gap its steps do not cover slides). Otherwise the segment continues
+//                 as an edit of the window's suffix, as above. The tokens are root-relative: a
+//                 continuation alone would make its motion wherever the persons stand.
 //   persons       "both": both follow the segment's text; "first" / "second": that person follows
 //                 it while the other goes on as in the segment before (the window is first
 //                 continued with the previous text for both, then the acting person regenerated).
@@ -26,6 +38,11 @@
 namespace hitmm {
 
 constexpr int64_t max_sequence_segments = 64;
+constexpr double approach_margin_m = 0.5;  // a farther gap than the text's own start is walked
+constexpr double approach_speed_m_s = 0.8;  // the frames the approach gets per metre each walks
+constexpr double approach_turn_rad = 1.0472;  // 60 degrees: a person facing otherwise turns first
+constexpr double approach_turn_seconds = 1.0;  // the shortest approach for a turn
+constexpr const char* approach_text = "two people walk toward each other";  // the approach's prompt
 
 struct SequenceSegment {
   std::string text;
@@ -49,6 +66,14 @@ struct SequenceOptions {
 // "persons" optional: estimated, both). FormatError naming the file, the segment and the field
 // when it is not that schema; the values are checked by SequenceOptions::validate.
 std::vector<SequenceSegment> read_timeline(const std::string& path);
+
+// The frames of the approach a next segment of `frames` frames begins with when its persons stand
+// gap_m farther apart than its text's own generation starts them, and one of them faces turn_rad
+// otherwise (relative to the other) than there: 0 within approach_margin_m and approach_turn_rad,
+// or when the segment has no whole token to spare beyond the model's shortest length; else the
+// whole tokens covering half the gap at approach_speed_m_s (at least approach_turn_seconds for
+// a turn), at most that spare.
+int64_t approach_frames(const Pipeline& pipeline, double gap_m, double turn_rad, int64_t frames);
 
 // The context kept before each window: whole tokens covering at least one second.
 int64_t sequence_context_frames(const Pipeline& pipeline);
