@@ -92,8 +92,10 @@ class Model:
         """One continuous interaction from a sequence of prompts ("they shake hands", then "they walk
         side by side", ...), as long as you like: each segment is a text or a dict {"text",
         "seconds" (default: estimated), "persons" ("both"; "first" / "second": only that person
-        follows the text while the other goes on)}. The result's `segments` give each prompt's
-        frames. Options as in generate; progress runs over the whole sequence."""
+        follows the text while the other goes on)}. Where the persons stand farther apart, or
+        turned away, than a segment's text starts them, that segment begins with the two walking
+        up to each other. The result's `segments` give each prompt's frames. Options as in
+        generate; progress runs over the whole sequence."""
         items = []
         for i, seg in enumerate(segments):
             if isinstance(seg, str):
