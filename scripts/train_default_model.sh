@@ -4,7 +4,8 @@
 # stage resumes from its last checkpoint, finished stages are skipped.
 #   bash scripts/train_default_model.sh [work_dir]     (default: ./work)
 # Wall-time caps (minutes) per stage, generous so that the steps finish on a loaded 2-core machine: HITMM_MIN_TOKENIZER, HITMM_MIN_TMT, HITMM_MIN_TRT,
-# HITMM_MIN_LENGTH, HITMM_MIN_TMT_TUNE (the TMT's second schedule), HITMM_MIN_EVALUATOR.
+# HITMM_MIN_LENGTH, HITMM_MIN_TMT_TUNE (the TMT's second schedule), HITMM_MIN_TMT_SPLICE (its third),
+# HITMM_MIN_EVALUATOR.
 # The recipe (data seed, configs, steps, times) lands in the model's manifest. To go on with a run
 # on another machine: bash scripts/training_state.sh save, commit training_state/, run this again.
 # The generator stages run as HITMM_RANKS data-parallel processes of one thread each (default: one
@@ -80,9 +81,22 @@ if [ ! -f "$tuned/tmt.ckpt" ]; then
     --steps 3000 --batch 64 --lr 4e-4 --warmup 200 --crop-tokens 0 --checkpoint-every 250 --region-masks 0.2 \
     --max-minutes "${HITMM_MIN_TMT_TUNE:-120}"
 fi
+# A third schedule from the second one (--init, text kept): 2,000 steps in which 15% of the samples
+# follow or precede another sample's tokens, masked in their own part (--splice-masks), as an edit
+# with a new text or a sequence's next segment meets motion of another kind: edits of both persons
+# at the end of a clip acted 0.71x as often as whole generations after 600 steps without them,
+# 0.94x with them (bench/results/history.md, session 9).
+spliced=$work/model_spliced
+if [ ! -f "$spliced/tmt.ckpt" ]; then
+  mkdir -p "$spliced"
+  for f in tokenizer.ckpt trt.ckpt length.ckpt placement.ckpt recipe.json; do cp "$tuned/$f" "$spliced/$f"; done
+  on_ranks train tmt "${sets[@]}" --model "$spliced" --init "$tuned" --freeze-text --note "$note" --resume \
+    --steps 2000 --batch 64 --lr 2e-4 --warmup 100 --crop-tokens 0 --checkpoint-every 250 --region-masks 0.2 \
+    --splice-masks 0.15 --max-minutes "${HITMM_MIN_TMT_SPLICE:-60}"
+fi
 mkdir -p "$here/models/default"
 for f in manifest.json tokenizer.ckpt text_encoder.pt tmt.ckpt trt.ckpt length.ckpt placement.ckpt recipe.json; do
-  cp "$tuned/$f" "$here/models/default/$f"
+  cp "$spliced/$f" "$here/models/default/$f"
 done
 cp "$run/evaluator.ckpt" "$run/tokenizer_eval.json" "$here/models/default/"
 du -sh "$here/models/default"

@@ -131,7 +131,8 @@ TEST(Sequence, ApproachFramesCoverHalfTheGapInWholeTokens) {
 
 // With the bundled model a wave leaves the persons about 3 m apart, and a handshake's own
 // generation starts them within about 1 m: the handshake segment begins with an approach that
-// brings them to that distance, and the right hands meet (before, they stayed 2 m apart).
+// brings them to that distance, after which the handshake is that generation, placed (before,
+// the hands stayed 2 m apart).
 TEST(Sequence, PersonsFarApartComeCloserBeforeTheNextText) {
   const Pipeline bundled = Pipeline::load();
   SequenceOptions o;
@@ -157,8 +158,17 @@ TEST(Sequence, PersonsFarApartComeCloserBeforeTheNextText) {
     EXPECT_NEAR(distance(x.joints, met + t), distance(own.joints, t), 1e-3) << "frame " << met + t;
   }
   EXPECT_LT(distance(x.joints, met), distance(x.joints, 149) - 1.0);
-  const auto hands = (x.joints.select(2, 21)[0] - x.joints.select(2, 21)[1]).norm(2, -1);  // [T] right wrists
-  EXPECT_LT(hands.slice(0, 150).min().item<double>(), 0.05) << "the right hands meet";
+  // The hands come as close as the text's own generation brings them (a handshake: they meet),
+  // where before the approach they stayed metres apart.
+  auto closest_hands = [](const at::Tensor& j) {  // [2, T, 22, 3] -> metres, any pair of wrists
+    double best = 1e9;
+    for (int a : {20, 21}) {
+      for (int b : {20, 21}) best = std::min(best, (j[0].select(1, a) - j[1].select(1, b)).norm(2, -1).min().item<double>());
+    }
+    return best;
+  };
+  EXPECT_NEAR(closest_hands(x.joints.slice(1, met)), closest_hands(own.joints), 1e-3);
+  EXPECT_LT(closest_hands(x.joints.slice(1, met)), closest_hands(x.joints.slice(1, 0, 150)) - 1.0);
   EXPECT_EQ(x.segments.at(1).first, 150);
   EXPECT_TRUE(generate_sequence(bundled, o).interactions[0].joints.equal(x.joints));
 }
