@@ -58,8 +58,9 @@ ReadingBenchmark benchmark_readings(const ReadingBenchmarkOptions& o) {
   const DataKinds kinds = read_data_kinds(o.data);
   const fs::path root(o.data);
 
+  const std::vector<std::string> train = read_split(o.data, "train");
   std::vector<std::string> names;  // kinds seen in training, sorted
-  for (const auto& id : read_split(o.data, "train")) names.push_back(kinds.kind(id));
+  for (const auto& id : train) names.push_back(kinds.kind(id));
   std::sort(names.begin(), names.end());
   names.erase(std::unique(names.begin(), names.end()), names.end());
   auto index_of = [&](const std::string& kind) {
@@ -68,7 +69,7 @@ ReadingBenchmark benchmark_readings(const ReadingBenchmarkOptions& o) {
 
   std::vector<std::string> train_texts;
   std::vector<int64_t> train_kinds;
-  for (const auto& id : read_split(o.data, "train")) {
+  for (const auto& id : train) {
     for (const auto& c : read_captions((root / "annots" / (id + ".txt")).string())) {
       train_texts.push_back(c);
       train_kinds.push_back(index_of(kinds.kind(id)));

@@ -78,6 +78,32 @@ void add_new(std::vector<std::string>& to, const std::vector<std::string>& from)
   }
 }
 
+// The options of segment `seed`'s generations and edits: the sequence's sampling, reading and
+// refinement.
+GenerateOptions generate_options(const SequenceOptions& o, uint64_t seed, const std::string& text, int64_t frames) {
+  GenerateOptions go;
+  go.text = text;
+  go.frames = frames;
+  go.seed = seed;
+  go.wordnet = o.wordnet;
+  go.sampling = o.sampling;
+  go.refine = o.refine;
+  return go;
+}
+EditOptions edit_options(const SequenceOptions& o, uint64_t seed, const std::string& text, int64_t start, int64_t end,
+                         EditPersons persons) {
+  EditOptions eo;
+  eo.text = text;
+  eo.start = start;
+  eo.end = end;
+  eo.persons = persons;
+  eo.seed = seed;
+  eo.wordnet = o.wordnet;
+  eo.sampling = o.sampling;
+  eo.refine = o.refine;
+  return eo;
+}
+
 int64_t frames_for(const Pipeline& p, double seconds) { return static_cast<int64_t>(std::llround(seconds * p.fps())); }
 
 // Where the two persons stand at frame t of joints [2, T, 22, 3], on the floor: the pelvises'
@@ -265,14 +291,8 @@ GenerateResult generate_sequence(const Pipeline& pipeline, const SequenceOptions
     const int64_t begin = i == 0 ? 0 : made.n_frames();
     int64_t left = frames[i];
     if (i == 0) {
-      GenerateOptions go;
-      go.text = s.text;
-      go.frames = std::min(left, pipeline.max_frames());
-      go.seed = seed;
-      go.wordnet = o.wordnet;
-      go.sampling = o.sampling;
-      go.refine = o.refine;
-      GenerateResult r = pipeline.generate(go, bar.window());
+      GenerateResult r = pipeline.generate(generate_options(o, seed, s.text, std::min(left, pipeline.max_frames())),
+                                           bar.window());
       ++bar.done;
       made = std::move(r.interactions.front());
       result.warnings.insert(result.warnings.end(), r.warnings.begin(), r.warnings.end());
@@ -283,14 +303,7 @@ GenerateResult generate_sequence(const Pipeline& pipeline, const SequenceOptions
       // The text's own generation says how far apart, and facing how, its persons start; persons
       // standing otherwise first come closer and turn, in a stretch regenerated from
       // approach_text between what is made and that generation (placed halfway between them).
-      const int64_t first_frames = std::min(left, pipeline.max_frames());
-      GenerateOptions go;
-      go.text = s.text;
-      go.frames = first_frames;
-      go.seed = seed;
-      go.wordnet = o.wordnet;
-      go.sampling = o.sampling;
-      go.refine = o.refine;
+      GenerateOptions go = generate_options(o, seed, s.text, std::min(left, pipeline.max_frames()));
       GenerateResult alone = pipeline.generate(go, bar.window());
       ++bar.done;
       add_new(result.warnings, alone.warnings);
@@ -304,15 +317,7 @@ GenerateResult generate_sequence(const Pipeline& pipeline, const SequenceOptions
         own = pipeline.generate(go).interactions.front();
         const Interaction placed = placed_at(own, now);
         const int64_t from = made.n_frames();
-        EditOptions eo;
-        eo.text = approach_text;
-        eo.start = from;
-        eo.end = from + approach;
-        eo.persons = EditPersons::both;
-        eo.seed = seed;
-        eo.wordnet = o.wordnet;
-        eo.sampling = o.sampling;
-        eo.refine = o.refine;
+        const EditOptions eo = edit_options(o, seed, approach_text, from, from + approach, EditPersons::both);
         GenerateResult r = pipeline.edit(bridged(made, approach / 2, approach - approach / 2, placed), eo, bar.window());
         auto segments = std::move(made.segments);  // an edit returns the motion only
         made = std::move(r.interactions.front());
@@ -329,16 +334,7 @@ GenerateResult generate_sequence(const Pipeline& pipeline, const SequenceOptions
       const int64_t kept = std::min(context, made.n_frames() / ds * ds);
       Interaction window = held_on(frames_of(made, made.n_frames() - kept, made.n_frames()), step);
       auto edit_with = [&](const std::string& text, EditPersons persons) {
-        EditOptions eo;
-        eo.text = text;
-        eo.start = kept;
-        eo.end = kept + step;
-        eo.persons = persons;
-        eo.seed = seed;
-        eo.wordnet = o.wordnet;
-        eo.sampling = o.sampling;
-        eo.refine = o.refine;
-        GenerateResult r = pipeline.edit(window, eo, bar.window());
+        GenerateResult r = pipeline.edit(window, edit_options(o, seed, text, kept, kept + step, persons), bar.window());
         ++bar.done;
         add_new(result.warnings, r.warnings);
         window = std::move(r.interactions.front());

@@ -254,7 +254,7 @@ std::string LexicalFrontEnd::definition_phrase(const std::vector<Lemma>& lemmas)
     if (senses.synsets.empty()) continue;
     std::vector<std::string> words;
     try {
-      words = tokenize_caption(wordnet_->synset(senses.synsets.front()).definition);
+      words = tokenize_caption(wordnet_->definition(senses.synsets.front()));
     } catch (const InvalidArgument&) {
       continue;  // an empty or unreadable definition
     }

@@ -319,8 +319,12 @@ Synset WordNet::synset(SynsetId id) const {
     }
     out.pointers.push_back({std::string(f[at]), {pos, static_cast<uint32_t>(target)}});
   }
-  out.definition = definition_of(data.bytes, id.offset);
   return out;
+}
+
+std::string WordNet::definition(SynsetId id) const {
+  synset(id);  // the line checked as the synset's
+  return definition_of(data_[static_cast<std::size_t>(id.pos)].bytes, id.offset);
 }
 
 std::string default_wordnet_dir() {

@@ -84,8 +84,8 @@ TEST(WordNet, SensesAndSynsetsHoldTheDatabasesWords) {
       << "strike as affect, impress, move: verb.emotion";
   EXPECT_TRUE(wn.senses("xyzzyq", PartOfSpeech::noun).synsets.empty());
   // The definition is the gloss before its examples.
-  EXPECT_EQ(wn.synset(wn.senses("thrice", PartOfSpeech::adverb).synsets.at(0)).definition, "three times");
-  EXPECT_EQ(wn.synset(wn.senses("alongside", PartOfSpeech::adverb).synsets.at(0)).definition, "side by side");
+  EXPECT_EQ(wn.definition(wn.senses("thrice", PartOfSpeech::adverb).synsets.at(0)), "three times");
+  EXPECT_EQ(wn.definition(wn.senses("alongside", PartOfSpeech::adverb).synsets.at(0)), "side by side");
 }
 
 TEST(WordNet, ASynsetIdOffALineIsAFormatErrorNamingTheFile) {

@@ -48,7 +48,6 @@ struct Synset {
   int64_t lexicographer_file = -1;  // e.g. 35 verb.contact, 38 verb.motion, 37 verb.emotion (lexnames(5WN))
   std::vector<std::string> words;  // as written in the database (case kept, '_' between words)
   std::vector<WordNetPointer> pointers;
-  std::string definition;  // the gloss before its examples: "side by side" (alongside, adverb)
 };
 
 // One reading of a word form: its lemma, part of speech and inflection.
@@ -81,6 +80,9 @@ class WordNet {
 
   // The synset at id; FormatError naming the data file when there is no synset line there.
   Synset synset(SynsetId id) const;
+  // Its gloss before the examples ("side by side": alongside, adverb), "" when it has none; the
+  // same errors as synset(). Read on demand: the graph search does not need it.
+  std::string definition(SynsetId id) const;
 
  private:
   struct Index {
