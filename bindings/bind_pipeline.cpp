@@ -98,9 +98,10 @@ void bind_pipeline(py::module_& m) {
           [](const Pipeline& p, const Interaction& source, const py::object& text, const py::object& start,
              const py::object& end, const std::string& persons, const py::object& seed, const py::object& iterations,
              double cfg_tmt, double cfg_trt, double temperature, const py::object& top_k, double choice_noise,
-             const py::object& progress, bool wordnet, bool refine) {
+             const py::object& progress, bool wordnet, bool refine, bool approach) {
             EditOptions o;
             o.refine = refine;
+            o.approach = approach;
             o.text = text_arg(text, "text");
             o.wordnet = wordnet;
             o.start = int_arg(start, "start", int64_min, int64_max);
@@ -119,7 +120,9 @@ void bind_pipeline(py::module_& m) {
           py::arg("interaction"), py::arg("text"), py::arg("start"), py::arg("end"), py::arg("persons"),
           py::arg("seed"), py::arg("iterations"), py::arg("cfg_tmt"), py::arg("cfg_trt"), py::arg("temperature"),
           py::arg("top_k"), py::arg("choice_noise"), py::arg("progress"), py::arg("wordnet") = true,
-          py::arg("refine") = true, "-> ([Interaction], [warning], reading); refine: contact refinement inside the region")
+          py::arg("refine") = true, py::arg("approach") = true,
+          "-> ([Interaction], [warning], reading); refine: contact refinement inside the region; approach: walk up "
+          "first where the text stands the persons closer than they stand")
       .def(
           "generate_sequence",
           [](const Pipeline& p, const py::list& segments, const py::object& seed, const py::object& iterations,

@@ -78,6 +78,8 @@ add_library(hitmm_sample STATIC
   sample/residual_sampler.cpp
   sample/edit_blend.cpp
   sample/edit_roles.cpp
+  sample/stance.cpp
+  sample/edit_approach.cpp
   sample/sequence.cpp
   sample/model_dir.cpp
   sample/pipeline.cpp

@@ -234,12 +234,16 @@ void add_edit_command(CLI::App& app) {
   add_sampling_options(*cmd, o->sampling);
   auto no_refine = std::make_shared<bool>(false);
   cmd->add_flag("--no-refine", *no_refine, "leave out the contact refinement inside the region");
+  auto no_approach = std::make_shared<bool>(false);
+  cmd->add_flag("--no-approach", *no_approach,
+                "edit where the persons stand even when the text stands them closer (no walk up first)");
   auto progress = std::make_shared<bool>(false);
   add_progress_flag(*cmd, *progress);
-  cmd->callback([o, model, in, out, persons, no_refine, progress] {
+  cmd->callback([o, model, in, out, persons, no_refine, no_approach, progress] {
     run_guarded("edit", [&] {
       check_out(*out);
       o->refine = !*no_refine;
+      o->approach = !*no_approach;
       o->persons = parse_edit_persons(*persons);
       const auto t0 = std::chrono::steady_clock::now();
       auto source = load_interaction_json(*in);

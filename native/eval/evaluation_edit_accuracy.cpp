@@ -1,7 +1,7 @@
 // The edit-accuracy table of `hitmm eval` (evaluation.h): does an edit do what its new text says?
 //   new text   for the first edit_accuracy_clips test clips of at least 4 s, a region of 1, 2 or 3 s
-//              at the start, the middle or the end is regenerated (both persons, or person 2
-//              alone) with the caption of the next clip of another kind; the region alone is
+//              at the start, the middle or the end is regenerated (both persons, person 1 alone,
+//              or person 2 alone) with the caption of the next clip of another kind; the region alone is
 //              graded by the evaluator against that caption (R-precision top 3) and, for a contact
 //              kind, by whether the kind's defining contact happens inside it, and by whether the
 //              edited persons do their defining actions of the new kind (action_specs.h), each by
@@ -76,14 +76,15 @@ struct ContactCount {
 };
 
 // The defining actions of the new kind, counted per person; read for the edited persons (both,
-// or person 2 alone). A person is graded by the role it plays: the persons trade roles when the
+// or one alone). A person is graded by the role it plays: the persons trade roles when the
 // edit's text makes person 2 the active one (edit_roles.h), person 2 then graded by spec 0.
 struct ActionCount {
   std::vector<std::array<int, 2>> per_clip;  // per clip and person: -1 not graded, else 0 / 1 happened
   void add(const KindActionSpecs* specs, const at::Tensor& joints, EditPersons persons, double fps,
            bool traded = false) {
     std::array<int, 2> clip{-1, -1};
-    for (int person = persons == EditPersons::both ? 0 : 1; specs != nullptr && person < 2; ++person) {
+    for (int person = 0; specs != nullptr && person < 2; ++person) {
+      if ((persons == EditPersons::first && person != 0) || (persons == EditPersons::second && person != 1)) continue;
       const int role = traded ? 1 - person : person;
       if (!(*specs)[static_cast<size_t>(role)]) continue;
       ActionSpec spec = *(*specs)[static_cast<size_t>(role)];
@@ -154,7 +155,7 @@ EditAccuracyRow edit_regions(const Setup& s, const EvaluationOptions& o, const P
                              EditPersons persons, const std::string& where, int64_t frames, const Whole& whole,
                              std::mt19937_64& rng) {
   EditAccuracyRow row;
-  row.persons = persons == EditPersons::both ? "both" : "second";
+  row.persons = persons == EditPersons::both ? "both" : persons == EditPersons::first ? "first" : "second";
   row.where = where;
   row.seconds = static_cast<double>(frames) / s.pipeline.fps();
   row.clips = static_cast<int64_t>(p.rows.size());
@@ -267,7 +268,7 @@ std::vector<EditAccuracyRow> grade_edit_accuracy(const Setup& s, const Evaluatio
   for (double seconds : region_seconds) {
     const auto frames = static_cast<int64_t>(std::llround(seconds * s.pipeline.fps()));
     const Whole whole = generate_whole(s, o, p, text, frames, rng);
-    for (EditPersons persons : {EditPersons::both, EditPersons::second}) {
+    for (EditPersons persons : {EditPersons::both, EditPersons::first, EditPersons::second}) {
       for (const char* where : region_places) {
         out.push_back(edit_regions(s, o, p, text, persons, where, frames, whole, rng));
         const auto& r = out.back();

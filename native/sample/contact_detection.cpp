@@ -165,6 +165,13 @@ void RefineOptions::validate(int64_t n_frames) const {
     bad("the region [" + std::to_string(first) + ", " + std::to_string(stop) + ") must satisfy 0 <= first < end <= " +
         std::to_string(n_frames) + " (end -1 = all frames)");
   }
+  for (const ContactWindow& w : intended) {
+    if (w.person_a < 0 || w.person_a > 1 || w.joint_a < 0 || w.joint_a >= 22 || w.joint_b < 0 || w.joint_b >= 22 ||
+        w.first < 0 || w.last < w.first || w.last >= n_frames || !(w.standoff >= 0 && w.standoff <= 1)) {
+      bad("an intended contact needs person_a 0 or 1, joints in [0, 22), 0 <= first <= last < " +
+          std::to_string(n_frames) + " and a standoff in [0, 1] m");
+    }
+  }
 }
 
 std::vector<ContactWindow> detect_contacts(const Interaction& x, const RefineOptions& o) {

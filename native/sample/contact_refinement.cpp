@@ -308,10 +308,30 @@ void close_with_arms(Body* body[2], const std::vector<ContactWindow>& windows,
   }
 }
 
+// The intended windows first, with their closest gaps on x; found windows of the same wrist (or
+// chests) they overlap are dropped.
+void merge_intended(std::vector<ContactWindow>& windows, const Interaction& x, const RefineOptions& o) {
+  for (auto it = o.intended.rbegin(); it != o.intended.rend(); ++it) {
+    ContactWindow w = *it;
+    windows.erase(std::remove_if(windows.begin(), windows.end(),
+                                 [&](const ContactWindow& f) {
+                                   const bool same = (f.kind == ContactKind::chest_chest && w.kind == f.kind) ||
+                                                     (f.person_a == w.person_a && f.joint_a == w.joint_a);
+                                   return same && f.first <= w.last && w.first <= f.last;
+                                 }),
+                  windows.end());
+    const auto a = x.joints[w.person_a].slice(0, w.first, w.last + 1).select(1, w.joint_a);      // [n, 3]
+    const auto b = x.joints[1 - w.person_a].slice(0, w.first, w.last + 1).select(1, w.joint_b);  // [n, 3]
+    w.closest_gap = (a - b).norm(2, 1).min().item<double>() - w.standoff;
+    windows.insert(windows.begin(), w);
+  }
+}
+
 }  // namespace
 
 Interaction refine_contacts(const Interaction& x, const RefineOptions& o, RefineReport* report) {
   std::vector<ContactWindow> windows = detect_contacts(x, o);  // validates x and o
+  merge_intended(windows, x, o);
   const int64_t T = x.n_frames();
   const auto share = shares(o);
   // A window acts only when a person who may move can close it.

@@ -25,6 +25,7 @@
 #include "hitmm/text/wordnet.h"
 #include "hitmm/tokenizer/motion_tokenizer.h"
 #include "hitmm/tokenizer/quantizer.h"
+#include "edit_approach.h"
 
 namespace hitmm {
 
@@ -290,6 +291,8 @@ GenerateResult Pipeline::edit_window(const Interaction& source, const EditOption
   EditOptions inside = o;
   inside.start -= first;
   inside.end -= first;
+  // The window's ends must be the take's where the approach walks up to its end or places from its start.
+  inside.approach = o.approach && first + window == T && (inside.start > 0 || first == 0);
   GenerateResult r = edit(part, inside, progress);
   Interaction& edited = r.interactions.front();
   Interaction out = source;
@@ -330,7 +333,6 @@ GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
   }
   const ComputeSession session;  // one call at a time, on the idle cores
   const GeneratorModel& m = *model_;
-  const Reporter report(progress);
   check_seed(o.seed);
   source.validate();
   if (source.fps != m.fps) {
@@ -350,10 +352,14 @@ GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
   }
   if (T > max_frames()) return edit_window(source, o, progress);
   check_sampling(o.sampling, m.tmt->config().n_codes);
+  ApproachedEdit approached = approached_edit(*this, source, o, progress);
+  if (approached.result) return std::move(*approached.result);
+  const Reporter report(approached.rest);
 
   c10::InferenceMode inference;
   auto generator = seeded_generator(o.seed);
   GenerateResult result;
+  if (!approached.note.empty()) result.warnings.push_back(approached.note);
   report(0.0, "text");
   result.reading = read(o.text, o.wordnet, result.warnings);
   auto cond = encode_text(m, result.reading, 1, result.warnings);  // [1, Dt]; person 1 is the active one

@@ -11,9 +11,8 @@
 #include "hitmm/core/compute_session.h"
 #include "hitmm/core/errors.h"
 #include "hitmm/core/json_fields.h"
-#include "hitmm/motion/rotations.h"
-#include "hitmm/motion/skeleton.h"
 #include "hitmm/text/caption_tokenizer.h"
+#include "stance.h"
 
 namespace hitmm {
 
@@ -101,56 +100,11 @@ EditOptions edit_options(const SequenceOptions& o, uint64_t seed, const std::str
   eo.wordnet = o.wordnet;
   eo.sampling = o.sampling;
   eo.refine = o.refine;
+  eo.approach = false;  // the sequence makes its own approach, before the segment's first window
   return eo;
 }
 
 int64_t frames_for(const Pipeline& p, double seconds) { return static_cast<int64_t>(std::llround(seconds * p.fps())); }
-
-// Where the two persons stand at frame t of joints [2, T, 22, 3], on the floor: the pelvises'
-// midpoint [3] (y = 0), the unit direction from person 1 to person 2 [3], their distance, and
-// each one's facing: the angle from the direction to the other to where its hips face (radians,
-// about +Y; 0 facing the other).
-struct Stance {
-  at::Tensor middle, axis;
-  double distance = 0.0;
-  std::array<double, 2> facing{0.0, 0.0};
-};
-double heading_of(const at::Tensor& v) { return std::atan2(-v[2].item<double>(), v[0].item<double>()); }
-double wrapped(double a) { return std::remainder(a, 2.0 * M_PI); }
-Stance stance_at(const at::Tensor& joints, int64_t t) {
-  const auto frame = joints.select(1, t).to(at::kDouble);  // [2, 22, 3]
-  auto p = frame.select(1, pelvis).clone();                 // [2, 3]
-  p.select(1, 1).zero_();
-  const auto d = p[1] - p[0];
-  Stance s;
-  s.middle = (p[0] + p[1]) * 0.5;
-  s.distance = d.norm().item<double>();
-  s.axis = d / std::max(s.distance, 1e-6);
-  for (int k = 0; k < 2; ++k) {
-    const auto left = frame[k][l_hip] - frame[k][r_hip];                            // [3]
-    const auto forward = at::stack({-left[2], at::zeros_like(left[0]), left[0]});  // left x up
-    const double toward = heading_of(k == 0 ? s.axis : -s.axis);
-    s.facing[static_cast<size_t>(k)] = wrapped(heading_of(forward) - toward);
-  }
-  return s;
-}
-
-// x turned about +Y and moved so that its frame 0 stands at `to`: the pelvises' midpoint there,
-// person 1 to person 2 along its axis.
-Interaction placed_at(const Interaction& x, const Stance& to) {
-  const Stance from = stance_at(x.joints, 0);
-  const auto yaw = at::full({}, heading_of(to.axis) - heading_of(from.axis), at::kDouble);
-  const auto q = quat_from_yaw(yaw).to(x.joints.scalar_type());  // [4]
-  Interaction out = x;
-  const auto centred = x.joints - from.middle.to(x.joints.scalar_type());  // [2, T, 22, 3]
-  out.joints = (quat_rotate(q.expand({x.joints.size(0), x.joints.size(1), x.joints.size(2), 4}), centred) +
-                to.middle.to(x.joints.scalar_type()))
-                   .contiguous();
-  out.rotations = x.rotations.clone();
-  auto root = out.rotations.select(2, pelvis);  // [2, T, 4]
-  root.copy_(quat_multiply(q.expand(root.sizes()), root));
-  return out;
-}
 
 // x followed by `first` copies of its last frame and `second` copies of y's first frame: the
 // stretch an approach regenerates, its borders' crossfades meeting the frames beside them.
@@ -203,17 +157,6 @@ std::vector<SequenceSegment> read_timeline(const std::string& path) {
     out.push_back(std::move(s));
   }
   return out;
-}
-
-int64_t approach_frames(const Pipeline& pipeline, double gap_m, double turn_rad, int64_t frames) {
-  const bool walk_up = gap_m > approach_margin_m, turn = std::abs(turn_rad) > approach_turn_rad;
-  if (!walk_up && !turn) return 0;
-  const int64_t ds = pipeline.frames_per_token();
-  const auto walk = static_cast<int64_t>(std::ceil(
-      std::max(walk_up ? 0.5 * gap_m / approach_speed_m_s : 0.0, turn ? approach_turn_seconds : 0.0) * pipeline.fps()));
-  const int64_t room = (frames - pipeline.min_frames()) / ds * ds;  // the text keeps its shortest length
-  const int64_t approach = std::min(room, (walk + ds - 1) / ds * ds);
-  return approach >= ds ? approach : 0;
 }
 
 int64_t sequence_context_frames(const Pipeline& pipeline) {
@@ -309,8 +252,7 @@ GenerateResult generate_sequence(const Pipeline& pipeline, const SequenceOptions
       add_new(result.warnings, alone.warnings);
       Interaction own = std::move(alone.interactions.front());
       const Stance now = stance_at(made.joints, made.n_frames() - 1), start = stance_at(own.joints, 0);
-      const double turn = std::max(std::abs(wrapped(now.facing[0] - start.facing[0])),
-                                   std::abs(wrapped(now.facing[1] - start.facing[1])));
+      const double turn = facing_change(start, now);
       const int64_t approach = approach_frames(pipeline, now.distance - start.distance, turn, left);
       if (approach > 0) {
         go.frames = std::min(left - approach, pipeline.max_frames());

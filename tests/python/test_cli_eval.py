@@ -40,9 +40,9 @@ def test_eval_writes_the_table_with_ground_truth_and_intervals(cli, small_data, 
     assert 0.0 <= report["rows"][4]["r_precision_top3"]["mean"] <= 1.0
     assert [e["task"] for e in report["editing"]] == ["prefix", "in-between", "suffix"]
     accuracy = report["edit_accuracy"]
-    assert [(e["persons"], e["where"]) for e in accuracy[:6]] == [
-        (p, w) for p in ("both", "second") for w in ("start", "middle", "end")]
-    assert len(accuracy) == 19 and accuracy[-1]["persons"] == "reaction"
+    assert [(e["persons"], e["where"]) for e in accuracy[:9]] == [
+        (p, w) for p in ("both", "first", "second") for w in ("start", "middle", "end")]
+    assert len(accuracy) == 28 and accuracy[-1]["persons"] == "reaction"
     assert all(e["outside_unchanged"] for e in accuracy), "an edit changed frames outside its region"
     assert all(0.0 <= e["r_precision_top3"] <= 1.0 for e in accuracy)
     assert all(e["action_gradings"] >= 0 and 0.0 <= e["action_rate"] <= 1.0 and 0.0 <= e["whole_action_rate"] <= 1.0

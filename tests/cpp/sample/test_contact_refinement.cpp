@@ -293,6 +293,45 @@ TEST(ContactRefinement, AnEditRegionAndAKeptPersonStayExactlyAsGiven) {
   expect_consistent_rotations(y);
 }
 
+// A wrist held 55 cm from the other's chest is beyond the reach at which a contact is found; a
+// contact said to be intended there (as a placed edit passes its text's own generation's) is closed,
+// by the arm and a root shift within the limit given, only on its frames and their ease, only by
+// the person that may move.
+TEST(ContactRefinement, AnIntendedContactBeyondReachIsClosed) {
+  const auto x = hand_on_chest(0.55);
+  RefineReport found;
+  refine_contacts(x, {}, &found);
+  EXPECT_TRUE(found.contacts.empty()) << "55 cm is beyond the reach a contact is found within";
+  RefineOptions o;
+  o.movable = {true, false};
+  o.max_root_shift_m = 0.3;
+  ContactWindow w;
+  w.kind = ContactKind::wrist_body;
+  w.person_a = 0;
+  w.joint_a = r_wrist;
+  w.joint_b = spine3;
+  w.standoff = 0.15;
+  w.first = 25;
+  w.last = 45;
+  o.intended = {w};
+  RefineReport report;
+  const auto y = refine_contacts(x, o, &report);
+  ASSERT_FALSE(report.contacts.empty());
+  EXPECT_NEAR(report.contacts[0].closest_gap, 0.55 - 0.15, 1e-3);
+  for (int64_t t = 25; t <= 45; ++t) EXPECT_LT(wrist_to_chest(y, t), 0.15 + 0.03) << "frame " << t;
+  EXPECT_TRUE(y.joints[1].equal(x.joints[1])) << "the kept person stays as given";
+  const int64_t ease = RefineOptions{}.ease_frames;
+  for (int64_t t : {int64_t{0}, 25 - ease - 1, 45 + ease + 1, kFrames - 1}) {
+    EXPECT_TRUE(y.joints.select(1, t).equal(x.joints.select(1, t))) << "frame " << t;
+  }
+  EXPECT_LT((bones(y.joints) - bones(x.joints)).abs().max().item<double>(), 1e-5);
+  const auto shift = (y.joints[0].select(1, pelvis) - x.joints[0].select(1, pelvis)).norm(2, -1);  // [T]
+  EXPECT_LE(shift.max().item<double>(), 0.3 + 1e-6);
+  w.last = kFrames;
+  o.intended = {w};
+  EXPECT_THROW(refine_contacts(x, o), InvalidArgument);
+}
+
 TEST(ContactRefinement, BadOptionsNameTheField) {
   const auto x = handshake(0.15);
   auto message = [&](const std::function<void(RefineOptions&)>& change) {

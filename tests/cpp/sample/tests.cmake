@@ -6,6 +6,7 @@ add_executable(hitmm_sample_tests
   cpp/sample/test_pipeline_reading.cpp
   cpp/sample/test_contact_refinement.cpp
   cpp/sample/test_sequence.cpp
+  cpp/sample/test_edit_approach.cpp
   cpp/sample/test_hostile_model_dir.cpp
   cpp/sample/test_compute_session.cpp
 )

@@ -80,10 +80,10 @@ struct EditRow {
 };
 
 // One row of the edit-accuracy table (evaluation_edit_accuracy.cpp): regions regenerated with the
-// caption of a clip of another kind (both persons, or person 2 alone), or person 2's reaction
+// caption of a clip of another kind (both persons, person 1 alone or person 2 alone), or person 2's reaction
 // regenerated over the whole clip from the clip's own caption while person 1 is kept.
 struct EditAccuracyRow {
-  std::string persons;           // "both" | "second" | "reaction"
+  std::string persons;           // "both" | "first" | "second" | "reaction"
   std::string where;             // "start" | "middle" | "end" | "whole"
   double seconds = 0.0;          // region length; the clip's for reactions
   int64_t clips = 0;

@@ -29,6 +29,19 @@
 
 namespace hitmm {
 
+enum class ContactKind { wrist_wrist, wrist_body, chest_chest };
+
+struct ContactWindow {
+  ContactKind kind = ContactKind::wrist_wrist;
+  int joint_a = 0;       // joint of the person that reaches (for wrist_body), else of person 0
+  int joint_b = 0;       // joint of the other person
+  int person_a = 0;      // the person owning joint_a (0 or 1); the other owns joint_b
+  double standoff = 0;   // the distance at which the pair touches (m)
+  int64_t first = 0;     // the run of frames [first, last]
+  int64_t last = 0;
+  double closest_gap = 0;  // the smallest gap (distance - standoff) inside the run
+};
+
 struct RefineOptions {
   double reach_m = 0.30;            // a pair's gap must come within this for a contact
   double chest_reach_m = 0.10;      // the same for chest to chest (chests within 0.46 m): two people
@@ -49,21 +62,11 @@ struct RefineOptions {
   int64_t end = -1;
   int64_t border_frames = 8;        // inside an interior border of [first, end), changes fade in
   std::array<bool, 2> movable{true, true};  // persons that may change
+  std::vector<ContactWindow> intended;  // contacts to close besides those found (frames of the
+                                        // interaction refined; one replaces a found one of its wrist
+                                        // it overlaps), e.g. those of a text's own generation
   // InvalidArgument naming the field and the allowed range.
   void validate(int64_t n_frames) const;
-};
-
-enum class ContactKind { wrist_wrist, wrist_body, chest_chest };
-
-struct ContactWindow {
-  ContactKind kind = ContactKind::wrist_wrist;
-  int joint_a = 0;       // joint of the person that reaches (for wrist_body), else of person 0
-  int joint_b = 0;       // joint of the other person
-  int person_a = 0;      // the person owning joint_a (0 or 1); the other owns joint_b
-  double standoff = 0;   // the distance at which the pair touches (m)
-  int64_t first = 0;     // the run of frames [first, last]
-  int64_t last = 0;
-  double closest_gap = 0;  // the smallest gap (distance - standoff) inside the run
 };
 
 // The contact windows, at most one at a time for each wrist, closest gaps first.

@@ -13,6 +13,11 @@
 //             are smooth. When the text makes person 2 the one who acts ("the second person
 //             pushes the first"), person 2 takes the active role for the edit (edit_roles.h); a
 //             text naming no one keeps person 1 the active one.
+//             Where the text's own generation starts the persons closer than they stand at the
+//             region's start (a push about 0.5 m apart, they stand 3 m apart), or facing
+//             otherwise, and the region runs to the end, that generation is placed where they
+//             stand and the frames before it are regenerated as a walk toward the other
+//             (edit_approach.h); when the walk does not fit, a warning says so.
 //   refine:   (both, unless switched off) contact_refinement.h after the joints: contacts the
 //             motion intends are closed with two-person IK, planted feet locked, overlapping
 //             trunks pushed apart; for an edit only inside the region and only the edited persons.
@@ -80,6 +85,7 @@ struct EditOptions {
   bool wordnet = true;     // as GenerateOptions::wordnet
   SamplingOptions sampling;
   bool refine = true;      // contact refinement inside the region, of the edited persons
+  bool approach = true;    // walk up first where the text stands the persons closer (approach.h)
 };
 
 struct GenerateResult {

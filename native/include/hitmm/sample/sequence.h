@@ -33,16 +33,12 @@
 #include <string>
 #include <vector>
 
+#include "hitmm/sample/approach.h"
 #include "hitmm/sample/pipeline.h"
 
 namespace hitmm {
 
 constexpr int64_t max_sequence_segments = 64;
-constexpr double approach_margin_m = 0.5;  // a farther gap than the text's own start is walked
-constexpr double approach_speed_m_s = 0.8;  // the frames the approach gets per metre each walks
-constexpr double approach_turn_rad = 1.0472;  // 60 degrees: a person facing otherwise turns first
-constexpr double approach_turn_seconds = 1.0;  // the shortest approach for a turn
-constexpr const char* approach_text = "two people walk toward each other";  // the approach's prompt
 
 struct SequenceSegment {
   std::string text;
@@ -66,14 +62,6 @@ struct SequenceOptions {
 // "persons" optional: estimated, both). FormatError naming the file, the segment and the field
 // when it is not that schema; the values are checked by SequenceOptions::validate.
 std::vector<SequenceSegment> read_timeline(const std::string& path);
-
-// The frames of the approach a next segment of `frames` frames begins with when its persons stand
-// gap_m farther apart than its text's own generation starts them, and one of them faces turn_rad
-// otherwise (relative to the other) than there: 0 within approach_margin_m and approach_turn_rad,
-// or when the segment has no whole token to spare beyond the model's shortest length; else the
-// whole tokens covering half the gap at approach_speed_m_s (at least approach_turn_seconds for
-// a turn), at most that spare.
-int64_t approach_frames(const Pipeline& pipeline, double gap_m, double turn_rad, int64_t frames);
 
 // The context kept before each window: whole tokens covering at least one second.
 int64_t sequence_context_frames(const Pipeline& pipeline);

@@ -1,0 +1,238 @@
+#include "edit_approach.h"
+
+#include <ATen/ATen.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "hitmm/core/errors.h"
+#include "hitmm/motion/skeleton.h"
+#include "hitmm/sample/approach.h"
+#include "hitmm/sample/contact_refinement.h"
+#include "stance.h"
+
+namespace hitmm {
+
+namespace {
+
+constexpr int64_t edit_seam_tokens = 4;  // the tokens regenerated where a placed generation meets kept frames
+constexpr double intended_root_shift_m = 0.3;  // how far the refinement may move the active person to its contacts
+
+// progress's share [lo, hi) of a call; an inner "done" reads as the stage `done_as`.
+ProgressCallback share(const ProgressCallback& progress, double lo, double hi, const char* done_as) {
+  if (!progress) return {};
+  return [&progress, lo, hi, done_as](double f, const std::string& stage) {
+    return progress(lo + (hi - lo) * f, stage == "done" ? done_as : stage);
+  };
+}
+
+std::string metres(double m) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f m", m);
+  return text;
+}
+
+// person p's frames [first, first + n) of `to` taken from `from`'s frames [0, n).
+void put(Interaction& to, const Interaction& from, int p, int64_t first, int64_t n, int64_t from_first = 0) {
+  to.joints[p].slice(0, first, first + n).copy_(from.joints[p].slice(0, from_first, from_first + n));
+  to.rotations[p].slice(0, first, first + n).copy_(from.rotations[p].slice(0, from_first, from_first + n));
+  to.contacts[p].slice(0, first, first + n).copy_(from.contacts[p].slice(0, from_first, from_first + n));
+}
+
+// person p's frames [first, first + n) of x all set to its frame `frame` of `from`.
+void hold(Interaction& x, const Interaction& from, int p, int64_t first, int64_t n, int64_t frame) {
+  for (int64_t t = first; t < first + n; ++t) put(x, from, p, t, 1, frame);
+}
+
+}  // namespace
+
+int64_t approach_frames(const Pipeline& pipeline, double gap_m, double turn_rad, int64_t frames, bool both_walk) {
+  const bool walk_up = gap_m > approach_margin_m, turn = std::abs(turn_rad) > approach_turn_rad;
+  if (!walk_up && !turn) return 0;
+  const int64_t ds = pipeline.frames_per_token();
+  const double seconds = both_walk ? 0.5 * gap_m / approach_speed_m_s : gap_m / approach_speed_alone_m_s;
+  const auto walk = static_cast<int64_t>(
+      std::ceil(std::max(walk_up ? seconds : 0.0, turn ? approach_turn_seconds : 0.0) * pipeline.fps()));
+  const int64_t room = (frames - pipeline.min_frames()) / ds * ds;  // the text keeps its shortest length
+  const int64_t approach = std::min(room, (walk + ds - 1) / ds * ds);
+  return approach >= ds ? approach : 0;
+}
+
+namespace {
+
+// What the text's own generation asks of the region: where its motion goes (placed), how many
+// frames of walking come first (walk), how many of the generation's first frames the walk replaces
+// (overlap), or why the edit is made where the persons stand (note; empty with placed unset when
+// nothing needs to change).
+struct Placement {
+  std::optional<Interaction> placed;
+  int64_t walk = 0, overlap = 0;
+  std::string note;
+};
+
+Placement place_text(const Pipeline& pipeline, const Interaction& source, const EditOptions& o, bool active_alone,
+                     GenerateOptions go, const Interaction& alone, const ProgressCallback& progress) {
+  Placement out;
+  const int64_t T = source.n_frames(), len = o.end - o.start, ds = pipeline.frames_per_token();
+  const int64_t seam = edit_seam_tokens * ds;
+  const Stance now = stance_at(source.joints, o.start);
+  // Both persons' generation goes with its midpoint where theirs is; the active person's beside the
+  // kept person at the generation's closest frame.
+  auto place = [&](const Interaction& x) {
+    if (!active_alone) return placed_at(x, now);
+    const int64_t anchor = closest_frame(x);
+    const int64_t at = std::clamp(o.start + out.walk - out.overlap + anchor, int64_t{0}, T - 1);
+    return placed_beside(x, stance_at(source.joints, at), 1, anchor);
+  };
+  const Interaction first_try = place(alone);
+  const Stance own = stance_at(first_try.joints, 0);
+  double gap = now.distance - own.distance, turn = facing_change(own, now);
+  if (active_alone) {
+    gap = (own.pelvises[0] - now.pelvises[0]).norm().item<double>();
+    turn = wrapped(heading(own, 0) - heading(now, 0));
+  }
+  const bool elsewhere = gap > approach_margin_m || std::abs(turn) > approach_turn_rad;
+  const bool walk_up = elsewhere && o.start > 0;
+  // Both persons edited from frame 0 stand where the text's generation starts them anyway.
+  if (!walk_up && !active_alone) return out;
+  const int64_t walk = walk_up ? approach_frames(pipeline, gap, turn, int64_t{1} << 40, !active_alone) : 0;
+  const std::string why = "the persons stand " + metres(now.distance) + " apart at frame " + std::to_string(o.start) +
+                          " and \"" + o.text + "\" stands them " + metres(own.distance) + " apart";
+  if (o.end < T) {
+    const Stance then = stance_at(source.joints, o.end), ends = stance_at(first_try.joints, len - 1);
+    const double back = active_alone ? (ends.pelvises[0] - then.pelvises[0]).norm().item<double>()
+                                     : (ends.pelvises - then.pelvises).norm(2, 1).max().item<double>();
+    if (walk_up || back > approach_margin_m) {
+      out.note = why + ": walking up is made only where they need not walk back before frame " +
+                 std::to_string(o.end) + " (a region that runs to the end, frame " + std::to_string(T) +
+                 "), so the region is edited where they stand";
+      return out;
+    }
+  }
+  if (walk > len / 2 / ds * ds) {
+    out.note = why + ": walking up takes about " + std::to_string(walk) + " frames, more than half the region's " +
+               std::to_string(len) + ", so the region is edited where they stand (start it by frame " +
+               std::to_string(std::max<int64_t>(1, T - 2 * walk)) + ")";
+    return out;
+  }
+  const int64_t seams = (o.start > 0 && walk == 0 ? 1 : 0) + (o.end < T ? 1 : 0);
+  if (len - walk < (seams + 1) * seam) {
+    if (elsewhere) out.note = why + ": the region is too short to walk up in, so it is edited where they stand";
+    return out;
+  }
+  if (walk == 0) {
+    out.placed = first_try;
+    return out;
+  }
+  out.walk = walk;
+  out.overlap = std::min(walk, std::max<int64_t>(0, closest_frame(alone) - seam)) / ds * ds;
+  go.frames = len - walk + out.overlap;
+  out.placed = place(pipeline.generate(go, progress).interactions.front());
+  return out;
+}
+
+void add_new(std::vector<std::string>& to, const std::vector<std::string>& from) {
+  for (const auto& w : from) {
+    if (std::find(to.begin(), to.end(), w) == to.end()) to.push_back(w);
+  }
+}
+
+}  // namespace
+
+ApproachedEdit approached_edit(const Pipeline& pipeline, const Interaction& source, const EditOptions& o,
+                               const ProgressCallback& progress) {
+  ApproachedEdit out;
+  out.rest = progress;
+  const int64_t T = source.n_frames(), len = o.end - o.start;
+  const int64_t seam = edit_seam_tokens * pipeline.frames_per_token();
+  // Person 1 is the active one (Pipeline::edit trades the persons when the text makes person 2 act):
+  // edited alone, it acts on its own, beside a kept person standing where it stands.
+  const bool active_alone = o.persons == EditPersons::first;
+  if (!o.approach || o.persons == EditPersons::second || len < pipeline.min_frames()) return out;
+  if (active_alone) {
+    const auto kept = source.joints[1].select(1, pelvis).slice(0, o.start, o.end);  // [len, 3]
+    auto spread = [&](int axis) { return (kept.select(1, axis).max() - kept.select(1, axis).min()).item<double>(); };
+    if (std::max(spread(0), spread(2)) > approach_margin_m) {
+      return out;  // a kept person on the move: the motion is regenerated against its motion
+    }
+  }
+
+  // The text's own generation for the region says how far apart, and facing how, it stands them.
+  GenerateOptions go;
+  go.text = o.text;
+  go.frames = len;
+  go.seed = o.seed;
+  go.wordnet = o.wordnet;
+  go.sampling = o.sampling;
+  go.refine = o.refine;
+  GenerateResult alone = pipeline.generate(go, share(progress, 0.0, 0.25, "text"));
+  out.rest = share(progress, 0.25, 1.0, "done");
+  const Placement plan = place_text(pipeline, source, o, active_alone, go, alone.interactions.front(),
+                                    share(progress, 0.25, 0.5, "text"));
+  out.note = plan.note;
+  if (!plan.placed) return out;
+  const Interaction& placed = *plan.placed;
+  const int64_t walk = plan.walk;
+
+  Interaction work = source;
+  work.joints = source.joints.clone();
+  work.rotations = source.rotations.clone();
+  work.contacts = source.contacts.clone();
+  for (int p = 0; p < 2; ++p) {
+    if (active_alone && p != 0) continue;
+    put(work, placed, p, o.start + walk, len - walk, plan.overlap);
+    if (walk == 0) continue;
+    hold(work, source, p, o.start, walk / 2, o.start - 1);  // the walk's frames, regenerated below
+    hold(work, placed, p, o.start + walk / 2, walk - walk / 2, plan.overlap);
+  }
+  // The seams are regenerated with both sides kept: the walk, or the region's first and last
+  // tokens where it meets kept frames.
+  GenerateResult result;
+  auto regenerate = [&](const std::string& text, int64_t first, int64_t end, double lo, double hi) {
+    EditOptions eo = o;
+    eo.text = text;
+    eo.start = first;
+    eo.end = end;
+    eo.approach = false;
+    GenerateResult r = pipeline.edit(work, eo, share(progress, lo, hi, "approach"));
+    work = std::move(r.interactions.front());
+    add_new(result.warnings, r.warnings);
+  };
+  if (walk > 0) {
+    regenerate(active_alone ? approach_text_first : approach_text, o.start, o.start + walk, 0.5, 0.8);
+  } else if (o.start > 0) {
+    regenerate(o.text, o.start, o.start + seam, 0.5, 0.8);
+  }
+  if (o.end < T) regenerate(o.text, o.end - seam, o.end, 0.8, 0.97);
+  if (o.refine && active_alone) {
+    // The generation's contacts were closed on its own other person: they are closed again, on the
+    // kept one, where the generation makes them.
+    RefineOptions r;
+    r.first = o.start;
+    r.end = o.end;
+    r.border_frames = edit_crossfade_frames;
+    r.movable = {true, false};
+    r.max_root_shift_m = intended_root_shift_m;
+    const int64_t shift = o.start + walk - plan.overlap;  // placed frame f is work frame f + shift
+    for (ContactWindow w : detect_contacts(placed)) {
+      w.first = std::max(w.first + shift, o.start + walk);
+      w.last = std::min(w.last + shift, o.end - 1);
+      if (w.first <= w.last && (w.person_a == 0 || w.kind != ContactKind::wrist_body)) r.intended.push_back(w);
+    }
+    work = refine_contacts(work, r);
+  }
+  work.text = o.text;
+  work.reading = placed.reading;
+  work.seed = static_cast<int64_t>(o.seed);
+  work.validate();
+  add_new(result.warnings, alone.warnings);
+  result.reading = alone.reading;
+  result.interactions.push_back(std::move(work));
+  if (progress && !progress(1.0, "done")) throw Cancelled("cancelled by the progress callback at the end");
+  out.result = std::move(result);
+  return out;
+}
+
+}  // namespace hitmm
