@@ -9,6 +9,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+import warnings
 
 from . import interaction_file
 from .interaction_file import Interaction  # noqa: F401  (the package's name for it)
@@ -131,7 +132,7 @@ class CliModel:
     def _execute(self, argv, progress):
         proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                                 encoding="utf-8", errors="replace")
-        errors, cancelled = [], False
+        errors, notes, cancelled = [], [], False
         try:
             for line in proc.stderr:
                 words = line.rstrip("\n").split(" ", 2)
@@ -140,6 +141,8 @@ class CliModel:
                         cancelled = True
                         proc.kill()
                         break
+                elif line.startswith("warning: "):
+                    notes.append(line.rstrip("\n")[len("warning: "):])
                 elif line.strip():
                     errors.append(line.rstrip("\n"))
         except BaseException:
@@ -151,7 +154,9 @@ class CliModel:
         if cancelled:
             raise Cancelled("cancelled")
         if status != 0:
-            raise _failure(argv[1], status, errors)
+            raise _failure(argv[1], status, errors + notes)
+        for note in notes:  # as the hitmm package warns them
+            warnings.warn(note, stacklevel=4)
 
     def generate(self, text, seconds=None, frames=None, seed=0, variations=1, iterations=12, cfg_tmt=2.0,
                  cfg_trt=3.0, temperature=1.0, top_k=0, choice_noise=0.0, progress=None, wordnet=True, refine=True):
@@ -186,8 +191,9 @@ class CliModel:
         return self._run("generate", args, progress, lambda out: [out])[0]
 
     def edit(self, interaction, text, start, end, persons="both", seed=0, iterations=12, cfg_tmt=2.0, cfg_trt=3.0,
-             temperature=1.0, top_k=0, choice_noise=0.0, progress=None, wordnet=True, refine=True):
+             temperature=1.0, top_k=0, choice_noise=0.0, progress=None, wordnet=True, refine=True, approach=True):
         sampling = _sampling_args(seed, iterations, cfg_tmt, cfg_trt, temperature, top_k, choice_noise, wordnet, refine)
+        sampling += [] if approach else ["--no-approach"]
 
         def args(tmp):
             path = os.path.join(tmp, "in.json")

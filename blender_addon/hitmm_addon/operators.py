@@ -230,14 +230,17 @@ class HITMM_OT_edit(_ModelJob, bpy.types.Operator):
         args = dict(persons=s.edit_persons, seed=s.seed, iterations=s.iterations, cfg_tmt=s.cfg_tmt,
                     cfg_trt=s.cfg_trt, temperature=s.temperature, top_k=s.top_k, choice_noise=s.choice_noise,
                     refine=s.refine, wordnet=s.wordnet)
-        return lambda progress: native.get_model(model_dir).edit(inter, prompt, start, end, progress=progress, **args)
+        return lambda progress: native.noting(
+            lambda: native.get_model(model_dir).edit(inter, prompt, start, end, progress=progress, **args))
 
     def finish(self, context, result):
+        result, notes = result
         _, base = scene_takes.find_take(context.scene, self._base)
         if base is None:
             raise ValueError(f"the take '{self._base}' is gone")
         take = scene_takes.add_edit(context.scene, base, result, self._persons, *self._range)
-        return f"New take '{take.name}': Accept to keep it, Revert to go back to '{base.name}'" + _read_as(result)
+        return (f"New take '{take.name}': Accept to keep it, Revert to go back to '{base.name}'" + _read_as(result)
+                + "".join(f"; note: {n}" for n in notes))
 
 
 class HITMM_OT_cancel(bpy.types.Operator):

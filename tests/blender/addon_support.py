@@ -4,6 +4,7 @@ import hashlib
 import os
 import sys
 import threading
+import warnings
 
 import addon_utils
 import bpy
@@ -78,11 +79,13 @@ class StandInModel:
     before each of its N progress reports it waits for the test to release `gate` (a semaphore),
     so a test decides exactly how far a run gets; `step` says how far it got. A progress
     callback answering False (cancelled) makes it raise the Cancelled of the hitmm the add-on
-    runs (the package, or the out-of-process stand-in for it), as the real model does."""
+    runs (the package, or the out-of-process stand-in for it), as the real model does. edit_warning:
+    a warning its edit raises, as the model's does."""
     fps, min_frames, max_frames = 30.0, 15, 300
 
-    def __init__(self, generate=None, edit=None, error=None, steps=0, timeout=60.0):
+    def __init__(self, generate=None, edit=None, error=None, steps=0, timeout=60.0, edit_warning=None):
         self.generate_result, self.edit_result, self.error, self.calls = generate, edit, error, []
+        self.edit_warning = edit_warning  # warned by edit, as the model warns an edit made where the persons stand
         self.steps, self.timeout, self.step, self.threads = steps, timeout, 0, []
         self.gate = threading.Semaphore(0)
 
@@ -107,6 +110,8 @@ class StandInModel:
     def edit(self, inter, text, start, end, **kw):
         self.calls.append(("edit", text, start, end, kw))
         self._run(kw.get("progress"))
+        if self.edit_warning:
+            warnings.warn(self.edit_warning, stacklevel=2)
         return self.edit_result
 
 

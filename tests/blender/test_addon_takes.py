@@ -100,6 +100,20 @@ def test_addon_edit_take_changes_keys_only_inside_its_range():
     assert changed_inside >= 4, "the edit changed (almost) nothing inside its range"
 
 
+def test_addon_edit_says_why_the_model_edited_where_the_persons_stand():
+    scene, inter = setup()
+    s = scene.hitmm
+    why = ("the persons stand 3.3 m apart at frame 30 and \"the first person pushes the second\" stands them "
+           "0.4 m apart: walking up is made only where they need not walk back before frame 70")
+    sup.native_model().edit_warning = why
+    scene.use_preview_range = True
+    scene.frame_preview_start, scene.frame_preview_end = scene.frame_start + EDIT[0], scene.frame_start + EDIT[1] - 1
+    s.edit_prompt = "the second person pushes the first"
+    assert bpy.ops.hitmm.edit() == {'FINISHED'}
+    assert "note: " + why in s.last_status, s.last_status
+    assert s.takes[s.active_take].pending, "the edit is still made, as a take"
+
+
 def test_addon_revert_restores_the_original_actions_and_accept_keeps_the_take():
     scene, inter = setup()
     s = scene.hitmm

@@ -105,6 +105,14 @@ def test_executable_model_edits_and_makes_sequences():
     assert [s["text"] for s in take.segments] == ["two people wave", "they hug"]
 
 
+def test_executable_model_warns_what_the_executable_warns():
+    model = cli_model.Backend(CLI).load()
+    wave = model.generate("one person waves, the other waves back", seed=0)  # the persons 3 m apart
+    with pytest.warns(UserWarning, match="walking up is made only"):
+        edited = model.edit(wave, "the second person pushes the first", 30, 70, persons="second")
+    assert np.array_equal(edited.joints[0], wave.joints[0])
+
+
 def test_executable_model_cancels_by_ending_the_process(tmp_path):
     model = cli_model.Backend(CLI).load()
     calls = []
