@@ -17,7 +17,7 @@ namespace hitmm {
 
 namespace {
 
-constexpr int64_t edit_seam_tokens = 4;  // the tokens regenerated where a placed generation meets kept frames
+constexpr int64_t edit_seam_tokens = 4;  // the walk ends this many tokens before the generation's closest moment
 constexpr double intended_root_shift_m = 0.3;  // how far the refinement may move the active person to its contacts
 
 // progress's share [lo, hi) of a call; an inner "done" reads as the stage `done_as`.
@@ -93,33 +93,25 @@ Placement place_text(const Pipeline& pipeline, const Interaction& source, const 
     gap = (own.pelvises[0] - now.pelvises[0]).norm().item<double>();
     turn = wrapped(heading(own, 0) - heading(now, 0));
   }
-  const bool elsewhere = gap > approach_margin_m || std::abs(turn) > approach_turn_rad;
-  const bool walk_up = elsewhere && o.start > 0;
-  // Both persons edited from frame 0 stand where the text's generation starts them anyway.
-  if (!walk_up && !active_alone) return out;
-  const int64_t walk = walk_up ? approach_frames(pipeline, gap, turn, int64_t{1} << 40, !active_alone) : 0;
+  if (gap <= approach_margin_m && std::abs(turn) <= approach_turn_rad) return out;  // they stand where it needs
+  // Both persons edited from frame 0 start where the generation starts them; a region running to
+  // the end from a later frame begins with the walk. Kept frames after the region would need a walk
+  // back, which the model does not make; kept frames before it need the walk (a seam regenerated
+  // between a placed generation and kept frames would turn and step in a few frames).
+  const int64_t walk = o.start > 0 ? approach_frames(pipeline, gap, turn, int64_t{1} << 40, !active_alone) : 0;
   const std::string why = "the persons stand " + metres(now.distance) + " apart at frame " + std::to_string(o.start) +
                           " and \"" + o.text + "\" stands them " + metres(own.distance) + " apart";
   if (o.end < T) {
-    const Stance then = stance_at(source.joints, o.end), ends = stance_at(first_try.joints, len - 1);
-    const double back = active_alone ? (ends.pelvises[0] - then.pelvises[0]).norm().item<double>()
-                                     : (ends.pelvises - then.pelvises).norm(2, 1).max().item<double>();
-    if (walk_up || back > approach_margin_m) {
-      out.note = why + ": walking up is made only where they need not walk back before frame " +
-                 std::to_string(o.end) + " (a region that runs to the end, frame " + std::to_string(T) +
+    if (o.start > 0) {
+      out.note = why + ": walking up is made only for a region that runs to the end (frame " + std::to_string(T) +
                  "), so the region is edited where they stand";
-      return out;
     }
+    return out;
   }
-  if (walk > len / 2 / ds * ds) {
+  if (walk > len / 2 / ds * ds || len - walk < pipeline.min_frames()) {
     out.note = why + ": walking up takes about " + std::to_string(walk) + " frames, more than half the region's " +
                std::to_string(len) + ", so the region is edited where they stand (start it by frame " +
                std::to_string(std::max<int64_t>(1, T - 2 * walk)) + ")";
-    return out;
-  }
-  const int64_t seams = (o.start > 0 && walk == 0 ? 1 : 0) + (o.end < T ? 1 : 0);
-  if (len - walk < (seams + 1) * seam) {
-    if (elsewhere) out.note = why + ": the region is too short to walk up in, so it is edited where they stand";
     return out;
   }
   if (walk == 0) {
@@ -145,8 +137,7 @@ ApproachedEdit approached_edit(const Pipeline& pipeline, const Interaction& sour
                                const ProgressCallback& progress) {
   ApproachedEdit out;
   out.rest = progress;
-  const int64_t T = source.n_frames(), len = o.end - o.start;
-  const int64_t seam = edit_seam_tokens * pipeline.frames_per_token();
+  const int64_t len = o.end - o.start;
   // Person 1 is the active one (Pipeline::edit trades the persons when the text makes person 2 act):
   // edited alone, it acts on its own, beside a kept person standing where it stands.
   const bool active_alone = o.persons == EditPersons::first;
@@ -187,25 +178,17 @@ ApproachedEdit approached_edit(const Pipeline& pipeline, const Interaction& sour
     hold(work, source, p, o.start, walk / 2, o.start - 1);  // the walk's frames, regenerated below
     hold(work, placed, p, o.start + walk / 2, walk - walk / 2, plan.overlap);
   }
-  // The seams are regenerated with both sides kept: the walk, or the region's first and last
-  // tokens where it meets kept frames.
+  // The walk is regenerated with both sides kept.
   GenerateResult result;
-  auto regenerate = [&](const std::string& text, int64_t first, int64_t end, double lo, double hi) {
+  if (walk > 0) {
     EditOptions eo = o;
-    eo.text = text;
-    eo.start = first;
-    eo.end = end;
+    eo.text = active_alone ? approach_text_first : approach_text;
+    eo.end = o.start + walk;
     eo.approach = false;
-    GenerateResult r = pipeline.edit(work, eo, share(progress, lo, hi, "approach"));
+    GenerateResult r = pipeline.edit(work, eo, share(progress, 0.5, 0.97, "approach"));
     work = std::move(r.interactions.front());
     add_new(result.warnings, r.warnings);
-  };
-  if (walk > 0) {
-    regenerate(active_alone ? approach_text_first : approach_text, o.start, o.start + walk, 0.5, 0.8);
-  } else if (o.start > 0) {
-    regenerate(o.text, o.start, o.start + seam, 0.5, 0.8);
   }
-  if (o.end < T) regenerate(o.text, o.end - seam, o.end, 0.8, 0.97);
   if (o.refine && active_alone) {
     // The generation's contacts were closed on its own other person: they are closed again, on the
     // kept one, where the generation makes them.

@@ -1,10 +1,12 @@
 // Pipeline::edit's approach (approach.h): where an edit's text stands the persons closer than they
-// stand at the region's start (or facing otherwise), its own generation is placed where they stand
-// and the frames before it become a walk toward the other: both persons walk half the gap each, a
-// one-person edit's person walks all of it toward the kept one, who stays as given. Made only when
-// the region runs to the interaction's end (the walk cannot be undone before kept frames after
-// it) and the walk takes at most half the region; the active person alone over a region starting
-// at frame 0 needs no walk (its generation is placed beside the kept person directly).
+// stand at the region's start (more than approach_margin_m), or facing otherwise, its own
+// generation is placed where they stand and the frames before it become a walk toward the other:
+// both persons walk half the gap each; the active person edited alone (person 1 once the roles are
+// traded) walks all of it toward the kept one, who stays as given, and acts beside it. Made only
+// for a region that runs to the interaction's end (the model makes no walk back to kept frames
+// after it) and when the walk takes at most half the region; a region that is the whole take needs
+// no walk (the generation is placed directly). Otherwise the edit is made where the persons stand
+// and the note says why.
 #pragma once
 #include <optional>
 #include <string>
