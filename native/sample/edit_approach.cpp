@@ -17,7 +17,7 @@ namespace hitmm {
 
 namespace {
 
-constexpr int64_t edit_seam_tokens = 4;  // the walk ends this many tokens before the generation's closest moment
+constexpr int64_t lead_in_kept_tokens = 4;  // of the generation's lead-in before its closest moment, kept after a walk
 constexpr double intended_root_shift_m = 0.3;  // how far the refinement may move the active person to its contacts
 
 // progress's share [lo, hi) of a call; an inner "done" reads as the stage `done_as`.
@@ -76,7 +76,7 @@ Placement place_text(const Pipeline& pipeline, const Interaction& source, const 
                      GenerateOptions go, const Interaction& alone, const ProgressCallback& progress) {
   Placement out;
   const int64_t T = source.n_frames(), len = o.end - o.start, ds = pipeline.frames_per_token();
-  const int64_t seam = edit_seam_tokens * ds;
+  const int64_t lead_in_kept = lead_in_kept_tokens * ds;
   const Stance now = stance_at(source.joints, o.start);
   // Both persons' generation goes with its midpoint where theirs is; the active person's beside the
   // kept person at the generation's closest frame.
@@ -94,10 +94,9 @@ Placement place_text(const Pipeline& pipeline, const Interaction& source, const 
     turn = wrapped(heading(own, 0) - heading(now, 0));
   }
   if (gap <= approach_margin_m && std::abs(turn) <= approach_turn_rad) return out;  // they stand where it needs
-  // Both persons edited from frame 0 start where the generation starts them; a region running to
-  // the end from a later frame begins with the walk. Kept frames after the region would need a walk
-  // back, which the model does not make; kept frames before it need the walk (a seam regenerated
-  // between a placed generation and kept frames would turn and step in a few frames).
+  // A region from frame 0 to the end is the generation, placed; one from a later frame begins with
+  // the walk. Kept frames after the region would need a walk back, which the model does not make (a
+  // placed generation joined to kept frames by a few regenerated frames turns and steps in them).
   const int64_t walk = o.start > 0 ? approach_frames(pipeline, gap, turn, int64_t{1} << 40, !active_alone) : 0;
   const std::string why = "the persons stand " + metres(now.distance) + " apart at frame " + std::to_string(o.start) +
                           " and \"" + o.text + "\" stands them " + metres(own.distance) + " apart";
@@ -109,8 +108,8 @@ Placement place_text(const Pipeline& pipeline, const Interaction& source, const 
     return out;
   }
   if (walk > len / 2 / ds * ds || len - walk < pipeline.min_frames()) {
-    out.note = why + ": walking up takes about " + std::to_string(walk) + " frames, more than half the region's " +
-               std::to_string(len) + ", so the region is edited where they stand (start it by frame " +
+    out.note = why + ": walking up takes about " + std::to_string(walk) + " of the region's " + std::to_string(len) +
+               " frames, more than half, so the region is edited where they stand (start it by frame " +
                std::to_string(std::max<int64_t>(1, T - 2 * walk)) + ")";
     return out;
   }
@@ -119,7 +118,7 @@ Placement place_text(const Pipeline& pipeline, const Interaction& source, const 
     return out;
   }
   out.walk = walk;
-  out.overlap = std::min(walk, std::max<int64_t>(0, closest_frame(alone) - seam)) / ds * ds;
+  out.overlap = std::min(walk, std::max<int64_t>(0, closest_frame(alone) - lead_in_kept)) / ds * ds;
   go.frames = len - walk + out.overlap;
   out.placed = place(pipeline.generate(go, progress).interactions.front());
   return out;

@@ -114,7 +114,7 @@ TEST(EditApproach, AWalkLongerThanHalfTheRegionIsAWarning) {
   const Interaction source = standing_apart(own_start_distance(o) + 3.0, T);
   const GenerateResult r = tiny().edit(source, o);
   ASSERT_EQ(r.warnings.size(), 1u);
-  EXPECT_NE(r.warnings[0].find("more than half the region's 60"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("of the region's 60 frames, more than half"), std::string::npos) << r.warnings[0];
   EXPECT_TRUE(r.interactions[0].joints.narrow(1, 0, 180).equal(source.joints.narrow(1, 0, 180)));
 }
 
