@@ -79,6 +79,7 @@ add_library(hitmm_sample STATIC
   sample/edit_blend.cpp
   sample/edit_roles.cpp
   sample/stance.cpp
+  sample/approach.cpp
   sample/edit_approach.cpp
   sample/sequence.cpp
   sample/model_dir.cpp

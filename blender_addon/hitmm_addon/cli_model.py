@@ -118,15 +118,20 @@ class CliModel:
     def model_dir(self):
         return self._facts()["model_dir"]
 
-    def _run(self, command, args, progress, outputs):
+    def _run(self, command, args, progress, outputs, notes=None):
         """Runs `hitmm command args --out <tmp>/out.json --progress`, returns the Interactions of
-        the files named by outputs(out_path)."""
+        the files named by outputs(out_path). The executable's warnings are appended to notes, or
+        warned when notes is None (as the hitmm package does)."""
         with tempfile.TemporaryDirectory(prefix="hitmm_") as tmp:
             out = os.path.join(tmp, "out.json")
             argv = [self.executable, command, *args(tmp), "--out", out, "--progress"]
             if self._model_dir:
                 argv += ["--model", self._model_dir]
-            self._execute(argv, progress)
+            said = self._execute(argv, progress)
+            if notes is not None:
+                notes.extend(said)
+            for note in said if notes is None else ():
+                warnings.warn(note, stacklevel=3)
             return [load_json(path) for path in outputs(out)]
 
     def _execute(self, argv, progress):
@@ -155,8 +160,7 @@ class CliModel:
             raise Cancelled("cancelled")
         if status != 0:
             raise _failure(argv[1], status, errors + notes)
-        for note in notes:  # as the hitmm package warns them
-            warnings.warn(note, stacklevel=4)
+        return notes
 
     def generate(self, text, seconds=None, frames=None, seed=0, variations=1, iterations=12, cfg_tmt=2.0,
                  cfg_trt=3.0, temperature=1.0, top_k=0, choice_noise=0.0, progress=None, wordnet=True, refine=True):
@@ -191,7 +195,8 @@ class CliModel:
         return self._run("generate", args, progress, lambda out: [out])[0]
 
     def edit(self, interaction, text, start, end, persons="both", seed=0, iterations=12, cfg_tmt=2.0, cfg_trt=3.0,
-             temperature=1.0, top_k=0, choice_noise=0.0, progress=None, wordnet=True, refine=True, approach=True):
+             temperature=1.0, top_k=0, choice_noise=0.0, progress=None, wordnet=True, refine=True, approach=True,
+             notes=None):
         sampling = _sampling_args(seed, iterations, cfg_tmt, cfg_trt, temperature, top_k, choice_noise, wordnet, refine)
         sampling += [] if approach else ["--no-approach"]
 
@@ -200,7 +205,7 @@ class CliModel:
             with open(path, "w", encoding="utf-8") as f:
                 f.write(interaction_to_json(interaction))
             return ["--in", path, "--text", text, "--from", str(start), "--to", str(end), "--persons", persons, *sampling]
-        return self._run("edit", args, progress, lambda out: [out])[0]
+        return self._run("edit", args, progress, lambda out: [out], notes)[0]
 
 
 class Backend:

@@ -7,7 +7,6 @@ import os
 import sys
 import threading
 import time
-import warnings
 
 from . import abi, cli_model
 
@@ -148,15 +147,6 @@ def get_model(model_dir=None):
                 raise RuntimeError(problem)
             _models[model_dir] = load_model(model_dir)
         return _models[model_dir]
-
-
-def noting(call):
-    """call()'s result and the model's warnings while it ran (an edit made where the persons stand and
-    why, words it does not know), as messages."""
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        result = call()
-    return result, [str(w.message) for w in caught]
 
 
 def forget_models():

@@ -230,8 +230,11 @@ class HITMM_OT_edit(_ModelJob, bpy.types.Operator):
         args = dict(persons=s.edit_persons, seed=s.seed, iterations=s.iterations, cfg_tmt=s.cfg_tmt,
                     cfg_trt=s.cfg_trt, temperature=s.temperature, top_k=s.top_k, choice_noise=s.choice_noise,
                     refine=s.refine, wordnet=s.wordnet)
-        return lambda progress: native.noting(
-            lambda: native.get_model(model_dir).edit(inter, prompt, start, end, progress=progress, **args))
+        def run(progress):
+            notes = []  # the model's notes: why it edited where the persons stand, ...
+            return native.get_model(model_dir).edit(inter, prompt, start, end, progress=progress, notes=notes,
+                                                    **args), notes
+        return run
 
     def finish(self, context, result):
         result, notes = result

@@ -23,7 +23,7 @@ constexpr double intended_root_shift_m = 0.3;  // how far the refinement may mov
 // progress's share [lo, hi) of a call; an inner "done" reads as the stage `done_as`.
 ProgressCallback share(const ProgressCallback& progress, double lo, double hi, const char* done_as) {
   if (!progress) return {};
-  return [&progress, lo, hi, done_as](double f, const std::string& stage) {
+  return [progress, lo, hi, done_as](double f, const std::string& stage) {
     return progress(lo + (hi - lo) * f, stage == "done" ? done_as : stage);
   };
 }
@@ -47,18 +47,6 @@ void hold(Interaction& x, const Interaction& from, int p, int64_t first, int64_t
 }
 
 }  // namespace
-
-int64_t approach_frames(const Pipeline& pipeline, double gap_m, double turn_rad, int64_t frames, bool both_walk) {
-  const bool walk_up = gap_m > approach_margin_m, turn = std::abs(turn_rad) > approach_turn_rad;
-  if (!walk_up && !turn) return 0;
-  const int64_t ds = pipeline.frames_per_token();
-  const double seconds = both_walk ? 0.5 * gap_m / approach_speed_m_s : gap_m / approach_speed_alone_m_s;
-  const auto walk = static_cast<int64_t>(
-      std::ceil(std::max(walk_up ? seconds : 0.0, turn ? approach_turn_seconds : 0.0) * pipeline.fps()));
-  const int64_t room = (frames - pipeline.min_frames()) / ds * ds;  // the text keeps its shortest length
-  const int64_t approach = std::min(room, (walk + ds - 1) / ds * ds);
-  return approach >= ds ? approach : 0;
-}
 
 namespace {
 
@@ -108,9 +96,10 @@ Placement place_text(const Pipeline& pipeline, const Interaction& source, const 
     return out;
   }
   if (walk > len / 2 / ds * ds || len - walk < pipeline.min_frames()) {
+    const int64_t by = T - std::max(2 * walk, walk + pipeline.min_frames());
     out.note = why + ": walking up takes about " + std::to_string(walk) + " of the region's " + std::to_string(len) +
-               " frames, more than half, so the region is edited where they stand (start it by frame " +
-               std::to_string(std::max<int64_t>(1, T - 2 * walk)) + ")";
+               " frames, more than it can spare, so the region is edited where they stand (" +
+               (by > 0 ? "start it by frame " + std::to_string(by) : std::string("edit from frame 0")) + ")";
     return out;
   }
   if (walk == 0) {
@@ -120,7 +109,10 @@ Placement place_text(const Pipeline& pipeline, const Interaction& source, const 
   out.walk = walk;
   out.overlap = std::min(walk, std::max<int64_t>(0, closest_frame(alone) - lead_in_kept)) / ds * ds;
   go.frames = len - walk + out.overlap;
-  out.placed = place(pipeline.generate(go, progress).interactions.front());
+  const Interaction made = pipeline.generate(go, progress).interactions.front();
+  // This generation's own closest moment may come earlier than the first one's: keep it.
+  out.overlap = std::min(out.overlap, std::max<int64_t>(0, closest_frame(made) - lead_in_kept) / ds * ds);
+  out.placed = place(made);
   return out;
 }
 

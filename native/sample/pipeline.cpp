@@ -291,8 +291,9 @@ GenerateResult Pipeline::edit_window(const Interaction& source, const EditOption
   EditOptions inside = o;
   inside.start -= first;
   inside.end -= first;
-  // The window's ends must be the take's where the approach walks up to its end or places from its start.
-  inside.approach = o.approach && first + window == T && (inside.start > 0 || first == 0);
+  // A walk up needs the region to run to the take's end and kept frames before it (a region at the
+  // window's first frame would be placed with no walk from the take's frames before the window).
+  inside.approach = o.approach && first + window == T && inside.start > 0;
   GenerateResult r = edit(part, inside, progress);
   Interaction& edited = r.interactions.front();
   Interaction out = source;
@@ -322,6 +323,10 @@ GenerateResult Pipeline::edit(const Interaction& source, const EditOptions& o,
                      : o.persons == EditPersons::first ? EditPersons::second
                                                        : EditPersons::both;
     GenerateResult r = edit(persons_traded(source), traded, progress);
+    for (auto& w : r.warnings) {  // notes quote the text as the user wrote it
+      const std::string as_read = "\"" + roles.text + "\"";
+      if (const auto at = w.find(as_read); at != std::string::npos) w.replace(at, as_read.size(), "\"" + o.text + "\"");
+    }
     std::vector<std::string> warnings;
     r.reading = read(o.text, o.wordnet, warnings);
     for (auto& x : r.interactions) {

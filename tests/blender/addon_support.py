@@ -4,7 +4,6 @@ import hashlib
 import os
 import sys
 import threading
-import warnings
 
 import addon_utils
 import bpy
@@ -80,12 +79,12 @@ class StandInModel:
     so a test decides exactly how far a run gets; `step` says how far it got. A progress
     callback answering False (cancelled) makes it raise the Cancelled of the hitmm the add-on
     runs (the package, or the out-of-process stand-in for it), as the real model does. edit_warning:
-    a warning its edit raises, as the model's does."""
+    a note its edit appends to its notes list, as the model's does."""
     fps, min_frames, max_frames = 30.0, 15, 300
 
     def __init__(self, generate=None, edit=None, error=None, steps=0, timeout=60.0, edit_warning=None):
         self.generate_result, self.edit_result, self.error, self.calls = generate, edit, error, []
-        self.edit_warning = edit_warning  # warned by edit, as the model warns an edit made where the persons stand
+        self.edit_warning = edit_warning  # a note edit appends, as the model notes an edit made where the persons stand
         self.steps, self.timeout, self.step, self.threads = steps, timeout, 0, []
         self.gate = threading.Semaphore(0)
 
@@ -111,7 +110,7 @@ class StandInModel:
         self.calls.append(("edit", text, start, end, kw))
         self._run(kw.get("progress"))
         if self.edit_warning:
-            warnings.warn(self.edit_warning, stacklevel=2)
+            kw["notes"].append(self.edit_warning)
         return self.edit_result
 
 

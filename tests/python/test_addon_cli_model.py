@@ -105,12 +105,16 @@ def test_executable_model_edits_and_makes_sequences():
     assert [s["text"] for s in take.segments] == ["two people wave", "they hug"]
 
 
-def test_executable_model_warns_what_the_executable_warns():
+def test_executable_model_warns_or_notes_what_the_executable_warns():
     model = cli_model.Backend(CLI).load()
     wave = model.generate("one person waves, the other waves back", seed=0)  # the persons 3 m apart
     with pytest.warns(UserWarning, match="walking up is made only"):
         edited = model.edit(wave, "the second person pushes the first", 30, 70, persons="second")
     assert np.array_equal(edited.joints[0], wave.joints[0])
+    notes = []  # or collected, as the add-on's worker thread does
+    again = model.edit(wave, "the second person pushes the first", 30, 70, persons="second", notes=notes)
+    assert len(notes) == 1 and '"the second person pushes the first"' in notes[0], notes
+    assert np.array_equal(again.joints, edited.joints)
 
 
 def test_executable_model_cancels_by_ending_the_process(tmp_path):

@@ -83,6 +83,18 @@ def test_edit_changes_only_the_region(model):
     assert np.array_equal(second.joints[0], source.joints[0])
 
 
+def test_an_edit_that_cannot_walk_up_says_why_as_a_warning_or_a_note(model):
+    wave = model.generate("one person waves, the other waves back", seed=0)  # the persons 3.3 m apart
+    with pytest.warns(UserWarning, match="walking up is made only"):
+        model.edit(wave, "the second person pushes the first", 30, 70, persons="second")
+    notes = []
+    model.edit(wave, "the second person pushes the first", 30, 70, persons="second", notes=notes)
+    assert len(notes) == 1 and '"the second person pushes the first"' in notes[0], notes  # the text as written
+    far = model.edit(wave, "the second person pushes the first", 30, wave.n_frames)  # both walk up, then push
+    hands = min(np.linalg.norm(far.joints[1, 30:, w] - far.joints[0, 30:, 9], axis=-1).min() for w in (20, 21))
+    assert hands < 0.25, f"person 2's hands stay {hands:.2f} m from person 1's chest"
+
+
 def test_the_gil_is_released_and_threads_agree_with_sequential_calls(model):
     sequential = [model.generate("two people hug", frames=60, seed=s).joints for s in range(3)]
     results = [None] * 3

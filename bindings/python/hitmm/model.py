@@ -70,18 +70,22 @@ class Model:
              cfg_tmt: float = _SAMPLING["cfg_tmt"], cfg_trt: float = _SAMPLING["cfg_trt"],
              temperature: float = _SAMPLING["temperature"], top_k: int = _SAMPLING["top_k"],
              choice_noise: float = _SAMPLING["choice_noise"], progress: Progress = None,
-             wordnet: bool = True, refine: bool = True, approach: bool = True) -> "_hitmm.Interaction":
+             wordnet: bool = True, refine: bool = True, approach: bool = True,
+             notes: Optional[List[str]] = None) -> "_hitmm.Interaction":
         """Regenerates frames [start, end) of an interaction for `text`; persons is "both",
         "first" or "second" (the other person is kept). Frames outside the region are returned
         unchanged. wordnet as in generate; refine=False leaves out the contact refinement inside the
         region. Where the text stands the persons closer than they stand at `start` (a push, 3 m
         apart) and the region runs to the end, they first walk up (the edited person alone, when one
-        is); approach=False edits where they stand. A walk that does not fit is a warning."""
-        result, notes, _ = self._pipeline.edit(
+        is); approach=False edits where they stand. A walk that does not fit is a warning; with
+        notes=[] the model's notes are appended to that list instead of warned (thread-safe)."""
+        result, said, _ = self._pipeline.edit(
             interaction, text, int(start), int(end), persons, int(seed), int(iterations),
             float(cfg_tmt), float(cfg_trt), float(temperature), int(top_k), float(choice_noise), progress,
             bool(wordnet), bool(refine), bool(approach))
-        for note in notes:
+        if notes is not None:
+            notes.extend(said)
+        for note in said if notes is None else ():
             warnings.warn(note, stacklevel=2)
         return result[0]
 

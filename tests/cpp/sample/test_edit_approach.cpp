@@ -107,14 +107,17 @@ TEST(EditApproach, AWalkThatCannotBeUndoneBeforeKeptFramesIsAWarning) {
   EXPECT_TRUE(plain.interactions[0].joints.equal(r.interactions[0].joints));
 }
 
-// A walk longer than half the region is a warning too, naming the frames it needs.
+// A walk longer than half the region is a warning too, naming where a region that fits would start.
 TEST(EditApproach, AWalkLongerThanHalfTheRegionIsAWarning) {
   const int64_t T = 240;
   EditOptions o = edit_of("two people shake hands", 180, T, EditPersons::both);
   const Interaction source = standing_apart(own_start_distance(o) + 3.0, T);
   const GenerateResult r = tiny().edit(source, o);
   ASSERT_EQ(r.warnings.size(), 1u);
-  EXPECT_NE(r.warnings[0].find("of the region's 60 frames, more than half"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("of the region's 60 frames, more than it can spare"), std::string::npos) << r.warnings[0];
+  // Twice the walk (it may take half the region) before the end.
+  const auto walk = approach_frames(tiny(), distance(source.joints, 180) - own_start_distance(o), 0.0, 1 << 20);
+  EXPECT_NE(r.warnings[0].find("start it by frame " + std::to_string(T - 2 * walk)), std::string::npos) << r.warnings[0];
   EXPECT_TRUE(r.interactions[0].joints.narrow(1, 0, 180).equal(source.joints.narrow(1, 0, 180)));
 }
 

@@ -3,7 +3,8 @@
 // the text's own generation starts them at its kind's distance (a push about 0.5 m apart). Where
 // the persons stand farther apart than that, or face otherwise, the motion is first made alone,
 // placed where they stand (turned and moved as a whole), and the frames before it are regenerated
-// as a walk toward each other with both sides kept (sequence.h, Pipeline::edit).
+// as a walk toward each other, the frames before and after the walk kept (sequence.h,
+// Pipeline::edit; an edit of one person walks that person alone).
 #pragma once
 #include <cstdint>
 
@@ -18,7 +19,6 @@ constexpr double approach_turn_rad = 1.0472;  // 60 degrees: a person facing oth
 constexpr double approach_turn_seconds = 1.0;  // the shortest approach for a turn
 constexpr const char* approach_text = "two people walk toward each other";  // both walk
 constexpr const char* approach_text_first = "the first person walks toward the second";  // one walks
-constexpr const char* approach_text_second = "the second person walks toward the first";
 
 // The frames of the approach a stretch of `frames` frames begins with when its persons stand
 // gap_m farther apart than its text's own generation starts them, and one of them faces turn_rad
