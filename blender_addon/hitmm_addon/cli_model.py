@@ -128,10 +128,11 @@ class CliModel:
             if self._model_dir:
                 argv += ["--model", self._model_dir]
             said = self._execute(argv, progress)
-            if notes is not None:
+            if notes is None:
+                for note in said:
+                    warnings.warn(note, stacklevel=3)
+            else:
                 notes.extend(said)
-            for note in said if notes is None else ():
-                warnings.warn(note, stacklevel=3)
             return [load_json(path) for path in outputs(out)]
 
     def _execute(self, argv, progress):

@@ -12,6 +12,7 @@
 #include "hitmm/sample/approach.h"
 #include "hitmm/sample/contact_refinement.h"
 #include "stance.h"
+#include "warning_list.h"
 
 namespace hitmm {
 
@@ -45,10 +46,6 @@ void put(Interaction& to, const Interaction& from, int p, int64_t first, int64_t
 void hold(Interaction& x, const Interaction& from, int p, int64_t first, int64_t n, int64_t frame) {
   for (int64_t t = first; t < first + n; ++t) put(x, from, p, t, 1, frame);
 }
-
-}  // namespace
-
-namespace {
 
 // What the text's own generation asks of the region: where its motion goes (placed), how many
 // frames of walking come first (walk), how many of the generation's first frames the walk replaces
@@ -114,12 +111,6 @@ Placement place_text(const Pipeline& pipeline, const Interaction& source, const 
   out.overlap = std::min(out.overlap, std::max<int64_t>(0, closest_frame(made) - lead_in_kept) / ds * ds);
   out.placed = place(made);
   return out;
-}
-
-void add_new(std::vector<std::string>& to, const std::vector<std::string>& from) {
-  for (const auto& w : from) {
-    if (std::find(to.begin(), to.end(), w) == to.end()) to.push_back(w);
-  }
 }
 
 }  // namespace

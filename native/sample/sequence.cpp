@@ -13,6 +13,7 @@
 #include "hitmm/core/json_fields.h"
 #include "hitmm/text/caption_tokenizer.h"
 #include "stance.h"
+#include "warning_list.h"
 
 namespace hitmm {
 
@@ -69,13 +70,6 @@ struct SequenceProgress {
     };
   }
 };
-
-// The warnings of `from` that `to` lacks, appended to it in order.
-void add_new(std::vector<std::string>& to, const std::vector<std::string>& from) {
-  for (const auto& w : from) {
-    if (std::find(to.begin(), to.end(), w) == to.end()) to.push_back(w);
-  }
-}
 
 // The options of segment `seed`'s generations and edits: the sequence's sampling, reading and
 // refinement.

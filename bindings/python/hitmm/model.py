@@ -83,10 +83,11 @@ class Model:
             interaction, text, int(start), int(end), persons, int(seed), int(iterations),
             float(cfg_tmt), float(cfg_trt), float(temperature), int(top_k), float(choice_noise), progress,
             bool(wordnet), bool(refine), bool(approach))
-        if notes is not None:
+        if notes is None:
+            for note in said:
+                warnings.warn(note, stacklevel=2)
+        else:
             notes.extend(said)
-        for note in said if notes is None else ():
-            warnings.warn(note, stacklevel=2)
         return result[0]
 
     def generate_sequence(self, segments: Sequence[Union[str, Dict[str, object]]], seed: int = 0,

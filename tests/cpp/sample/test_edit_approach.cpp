@@ -55,14 +55,18 @@ EditOptions edit_of(const std::string& text, int64_t start, int64_t end, EditPer
   return o;
 }
 
-double own_start_distance(const EditOptions& o) {
+// The edit's text generated alone for its region, as the edit first does.
+Interaction own_generation(const EditOptions& o) {
   GenerateOptions g;
   g.text = o.text;
   g.frames = o.end - o.start;
   g.seed = o.seed;
   g.sampling = o.sampling;
-  return distance(tiny().generate(g).interactions[0].joints, 0);
+  g.refine = o.refine;
+  return tiny().generate(g).interactions[0];
 }
+
+double own_start_distance(const EditOptions& o) { return distance(own_generation(o).joints, 0); }
 
 TEST(EditApproach, OneWalkerCoversTheWholeGapFaster) {
   const Pipeline& p = tiny();
@@ -131,13 +135,7 @@ TEST(EditApproach, AnActivePersonAloneActsBesideTheKeptOne) {
   const Interaction source = standing_apart(4.0, T);
   const Interaction x = tiny().edit(source, o).interactions[0];
   EXPECT_TRUE(x.joints[1].equal(source.joints[1]));
-  GenerateOptions g;
-  g.text = o.text;
-  g.frames = T;
-  g.seed = o.seed;
-  g.sampling = o.sampling;
-  g.refine = false;
-  const Interaction own = tiny().generate(g).interactions[0];
+  const Interaction own = own_generation(o);
   int64_t anchor = 0;
   for (int64_t t = 1; t < T; ++t) {
     if (distance(own.joints, t) < distance(own.joints, anchor)) anchor = t;
